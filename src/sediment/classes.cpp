@@ -64,9 +64,11 @@ BedExchange bed_exchange(SedimentModel& sed, int s) {
 namespace {
 
 // Weighted sums of the classes, out_m = sum_s w_ms a_s (m < M outputs), summed in the order of
-// the classes; K <= 4 classes per full-length pass (kFirst: the pass that starts the sums). The
-// hardware prefetcher follows a few long streams well; blocks that hopped from array to array
-// (the earlier layout) ran at a third of the memory bandwidth.
+// the classes; K <= 8 classes per full-length pass (kFirst: the pass that starts the sums; more
+// classes take further passes, with the same order of additions). The hardware prefetcher
+// follows these long streams well (one pass over eight classes was 0.3-0.6 ms per step faster
+// than two over four at 480 000 cells, which read and wrote the sums twice); blocks that hopped
+// from array to array (an earlier layout) ran at a third of the memory bandwidth.
 template <int K, int M, bool kFirst>
 void accumulate(const double* const* a, const double* const* w, double* const* out, std::size_t n) {
 #pragma GCC ivdep
@@ -84,7 +86,11 @@ void accumulate(int k, const double* const* a, const double* const* w, double* c
     case 1: accumulate<1, M, kFirst>(a, w, out, n); break;
     case 2: accumulate<2, M, kFirst>(a, w, out, n); break;
     case 3: accumulate<3, M, kFirst>(a, w, out, n); break;
-    default: accumulate<4, M, kFirst>(a, w, out, n); break;
+    case 4: accumulate<4, M, kFirst>(a, w, out, n); break;
+    case 5: accumulate<5, M, kFirst>(a, w, out, n); break;
+    case 6: accumulate<6, M, kFirst>(a, w, out, n); break;
+    case 7: accumulate<7, M, kFirst>(a, w, out, n); break;
+    default: accumulate<8, M, kFirst>(a, w, out, n); break;
   }
 }
 
@@ -92,8 +98,8 @@ void accumulate(int k, const double* const* a, const double* const* w, double* c
 template <int M>
 void weighted_sums(const std::vector<const double*>& a, const std::vector<double> (&w)[M], double* const (&out)[M],
                    std::size_t n) {
-  for (std::size_t s0 = 0; s0 < a.size(); s0 += 4) {
-    const int k = int(std::min<std::size_t>(4, a.size() - s0));
+  for (std::size_t s0 = 0; s0 < a.size(); s0 += 8) {
+    const int k = int(std::min<std::size_t>(8, a.size() - s0));
     const double* ws[M];
     for (int m = 0; m < M; ++m) ws[m] = w[m].data() + s0;
     if (s0 == 0) accumulate<M, true>(k, a.data(), ws, out, n);
