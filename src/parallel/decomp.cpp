@@ -17,20 +17,43 @@ void split_evenly(int n, int p, std::vector<int>& start, std::vector<int>& count
   }
 }
 
+// The automatic process grid px x pz = size: the one with the cheapest halo exchange per rank,
+// among those that leave every rank at least 2 ng cells along each split axis (else the old
+// rule: split x, and move factors to z while x runs short). An x halo is ng strided values
+// per (j, k) row that are packed and unpacked, a z halo whole contiguous planes sent in place;
+// per unit of halo the x exchange cost about four times the z exchange (measured on 2 ranks,
+// bench/RESULTS.md 2026-12-15: 80 x 80 and 40 x 160 (x, z) cells ran faster split in z, 288 x 8
+// split in x, 160 x 40 alike), so the cost is 4 nz/pz for a split x plus nx/px for a split z
+// (the ny of both cancels). A tie keeps the larger px.
+void auto_process_grid(const Grid& g, int size, int& px, int& pz) {
+  px = size;
+  pz = 1;
+  while (px > 1 && g.nx / px < 2 * g.ng) {
+    int f = 2;
+    while (px % f) ++f;
+    px /= f;
+    pz *= f;
+  }
+  double best = -1.0;
+  for (int x = size; x >= 1; --x) {
+    if (size % x) continue;
+    const int z = size / x;
+    if ((x > 1 && g.nx / x < 2 * g.ng) || (z > 1 && g.nz / z < 2 * g.ng)) continue;
+    const double cost = (x > 1 ? 4.0 * g.nz / z : 0.0) + (z > 1 ? double(g.nx) / x : 0.0);
+    if (best < 0.0 || cost < best) {
+      best = cost;
+      px = x;
+      pz = z;
+    }
+  }
+}
+
 Decomp make_decomp(MPI_Comm world, const Grid& g, bool periodic_x, bool periodic_z, int px, int pz) {
   Decomp d;
   int size = 1;
   MPI_Comm_size(world, &size);
   if (px <= 0 && pz <= 0) {
-    // Prefer splitting x (the long direction of a channel); split z only when x runs short.
-    px = size;
-    pz = 1;
-    while (px > 1 && g.nx / px < 2 * g.ng) {
-      int f = 2;
-      while (px % f) ++f;
-      px /= f;
-      pz *= f;
-    }
+    auto_process_grid(g, size, px, pz);
   } else if (px <= 0) {
     px = size / pz;
   } else if (pz <= 0) {

@@ -36,8 +36,12 @@ struct Decomp {
 // distribution in the code: home blocks and pencils).
 void split_evenly(int n, int p, std::vector<int>& start, std::vector<int>& count);
 
-// Splits the grid over the ranks of `world`. px/pz <= 0 lets MPI choose (favouring x).
+// Splits the grid over the ranks of `world`. px = pz = 0: the automatic process grid
+// (auto_process_grid); one of them 0: the other divides the ranks.
 Decomp make_decomp(MPI_Comm world, const Grid& g, bool periodic_x, bool periodic_z, int px = 0, int pz = 0);
+// The automatic process grid px x pz = size for grid g: the cheapest halo exchange per rank (see
+// decomp.cpp), with at least 2 ng cells per rank along each split axis where possible.
+void auto_process_grid(const Grid& g, int size, int& px, int& pz);
 void free_decomp(Decomp& d);
 
 // Fills the ghost layers of f from the neighbouring ranks (and periodic images). Ghosts on a
