@@ -2,17 +2,18 @@
 # Cost of the Eulerian sediment classes per flow step (issue 3: at most 15 % of a flow step per
 # class). A turbulent-like channel (bench/channel geometry, NX x 75/2 x NZ cells, stretched y,
 # Smagorinsky + van Driest, dynamic Sc_sgs, periodic x and z) with 0, 1, 4 and 8 settling classes
-# (Stokes, 5-100 um quartz, one of them eroding, one hindered); STEPS steps each on one rank.
+# (Stokes, 5-100 um quartz, one of them eroding, one hindered); STEPS steps each, on one rank
+# (NP=2: on two, with the automatic process grid, which splits z for this shape).
 # The four cases run in one process taking turns (bench_step_cost: ROUNDS rounds of STEPS steps
 # each), so that a shared machine's changing speed disturbs them alike. Prints the wall time per
 # step (best round) and the added cost per class relative to the 0-class step, from the median
 # over the rounds of the within-round ratio, then the step's phases (ms per step) for each case
 # and what the classes add to each.
-#   bash bench/sediment_classes.sh [BUILD_DIR] [NX NY NZ] [STEPS]     (ROUNDS=15)
+#   bash bench/sediment_classes.sh [BUILD_DIR] [NX NY NZ] [STEPS]     (ROUNDS=15, NP=1)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
-NX=${2:-80}; NY=${3:-40}; NZ=${4:-40}; STEPS=${5:-2}; ROUNDS=${ROUNDS:-15}
+NX=${2:-80}; NY=${3:-40}; NZ=${4:-40}; STEPS=${5:-2}; ROUNDS=${ROUNDS:-15}; NP=${NP:-1}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 DIAM=(5e-6 12e-6 20e-6 30e-6 40e-6 50e-6 70e-6 100e-6)
@@ -64,13 +65,17 @@ TOML
 }
 cases=()
 for n in 0 1 4 8; do cases+=("$(make_case $n)"); done
-"$BUILD/bench/bench_step_cost" --rounds "$ROUNDS" --steps "$STEPS" "${cases[@]}" > "$WORK/table.txt"
-/usr/bin/python3 - "$WORK/table.txt" "$NX" "$NY" "$NZ" <<'PY'
+LAUNCH=()
+if [ "$NP" -gt 1 ]; then
+  LAUNCH=(mpiexec -n "$NP" --oversubscribe); [ "$(id -u)" = 0 ] && LAUNCH+=(--allow-run-as-root)
+fi
+"${LAUNCH[@]}" "$BUILD/bench/bench_step_cost" --rounds "$ROUNDS" --steps "$STEPS" "${cases[@]}" > "$WORK/table.txt"
+/usr/bin/python3 - "$WORK/table.txt" "$NX" "$NY" "$NZ" "$NP" <<'PY'
 import sys
 text = open(sys.argv[1]).read()
 table, phases = text.split("\n\n", 1)
 rows = [l.split() for l in table.splitlines()[1:]]
-print("%s x %s x %s cells, 1 rank" % tuple(sys.argv[2:5]))
+print("%s x %s x %s cells, %s rank(s), automatic process grid" % tuple(sys.argv[2:6]))
 print("%-8s %12s %14s %16s" % ("classes", "s/step", "vs 0 classes", "added per class"))
 for r in rows:
     n, t, med = int(r[1]), float(r[2]), float(r[4])
