@@ -15,7 +15,10 @@ namespace turbid {
 
 namespace {
 
-constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '2'};  // 02: deposits, erosion
+// 02: deposits, erosion; 03: the process grid px x pz (a field's slab on a rank depends on it,
+// and two grids can give slabs of one length: 2 x 1 and 1 x 2 on an nx = nz grid).
+constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
+constexpr char kMagic02[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '2'};
 
 struct Writer {
   std::ofstream f;
@@ -96,6 +99,8 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
     w.put(std::int32_t(sim.grid.nz));
     w.put(std::int32_t(d.size));
     w.put(std::int32_t(d.rank));
+    w.put(std::int32_t(d.px));
+    w.put(std::int32_t(d.pz));
     w.put(std::int32_t(sim.st.c.size()));
     w.put(sim.st.time);
     w.put(sim.st.dt);
@@ -148,15 +153,31 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
                                      std::to_string(d.size) + " ranks?)");
   char magic[8];
   r.f.read(magic, sizeof magic);
-  if (!r.f || !std::equal(magic, magic + 8, kMagic)) throw std::runtime_error(r.path + " is not a turbid checkpoint");
+  const bool v02 = r.f && std::equal(magic, magic + 8, kMagic02);
+  if (!r.f || !(v02 || std::equal(magic, magic + 8, kMagic)))
+    throw std::runtime_error(r.path + " is not a turbid checkpoint");
   const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>(), nz = r.get<std::int32_t>();
-  const int size = r.get<std::int32_t>(), rank = r.get<std::int32_t>(), ns = r.get<std::int32_t>();
+  const int size = r.get<std::int32_t>(), rank = r.get<std::int32_t>();
+  // Format 02 did not record its process grid: it was then most likely the automatic x-first one.
+  int px = 0, pz = 0;
+  if (v02) x_first_process_grid(sim.grid, size, px, pz);
+  else {
+    px = r.get<std::int32_t>();
+    pz = r.get<std::int32_t>();
+  }
+  const int ns = r.get<std::int32_t>();
   if (nx != sim.grid.nx || ny != sim.grid.ny || nz != sim.grid.nz)
     throw std::runtime_error("checkpoint grid " + std::to_string(nx) + "x" + std::to_string(ny) + "x" +
                              std::to_string(nz) + " differs from the case grid");
   if (size != d.size || rank != d.rank)
     throw std::runtime_error("checkpoint was written with " + std::to_string(size) + " ranks; this run has " +
                              std::to_string(d.size));
+  if (px != d.px || pz != d.pz)
+    throw std::runtime_error("checkpoint was written with a " + std::to_string(px) + " x " + std::to_string(pz) +
+                             (v02 ? " process grid (format 02, which did not record it: the automatic grid of then)"
+                                  : " process grid") +
+                             "; this run has " + std::to_string(d.px) + " x " + std::to_string(d.pz) +
+                             ": set grid.ranks = [" + std::to_string(px) + ", " + std::to_string(pz) + "]");
   if (ns != int(sim.st.c.size())) throw std::runtime_error("checkpoint has a different number of scalars");
   sim.st.time = r.get<double>();
   sim.st.dt = r.get<double>();

@@ -25,7 +25,7 @@ void split_evenly(int n, int p, std::vector<int>& start, std::vector<int>& count
 // bench/RESULTS.md 2026-12-15: 80 x 80 and 40 x 160 (x, z) cells ran faster split in z, 288 x 8
 // split in x, 160 x 40 alike), so the cost is 4 nz/pz for a split x plus nx/px for a split z
 // (the ny of both cancels). A tie keeps the larger px.
-void auto_process_grid(const Grid& g, int size, int& px, int& pz) {
+void x_first_process_grid(const Grid& g, int size, int& px, int& pz) {
   px = size;
   pz = 1;
   while (px > 1 && g.nx / px < 2 * g.ng) {
@@ -34,6 +34,10 @@ void auto_process_grid(const Grid& g, int size, int& px, int& pz) {
     px /= f;
     pz *= f;
   }
+}
+
+void auto_process_grid(const Grid& g, int size, int& px, int& pz) {
+  x_first_process_grid(g, size, px, pz);
   double best = -1.0;
   for (int x = size; x >= 1; --x) {
     if (size % x) continue;

@@ -42,6 +42,9 @@ Decomp make_decomp(MPI_Comm world, const Grid& g, bool periodic_x, bool periodic
 // The automatic process grid px x pz = size for grid g: the cheapest halo exchange per rank (see
 // decomp.cpp), with at least 2 ng cells per rank along each split axis where possible.
 void auto_process_grid(const Grid& g, int size, int& px, int& pz);
+// The automatic process grid before 2026-12-15 (and the fallback of auto_process_grid): split x,
+// moving factors to z while x has fewer than 2 ng cells per rank.
+void x_first_process_grid(const Grid& g, int size, int& px, int& pz);
 void free_decomp(Decomp& d);
 
 // Fills the ghost layers of f from the neighbouring ranks (and periodic images). Ghosts on a

@@ -1,4 +1,4 @@
-# Checkpoint/restart continues bit for bit on the same rank count: 40 steps straight equal 20
+# Checkpoint/restart continues bit for bit on the same rank count and process grid: 40 steps straight equal 20
 # steps, a restart, and 20 more (the checkpoint files, which hold every field with its ghosts,
 # the budgets and the counters, must be byte-identical). A SIGTERM writes a checkpoint and exits
 # with 128+15, and the run can be finished from it.
@@ -7,6 +7,19 @@ CASE=$SRC/cases/lock_exchange/case.toml
 COMMON=(--set grid.cells=[64,16,1] --set domain.length=[0.8,0.1,0.0125] --set output.plots=false -q)
 cd "$WORK"
 for np in 1 2; do restart_identity $np 40 "$CASE" "${COMMON[@]}"; done
+
+# A checkpoint holds each rank's slab of the process grid it was written on: a restart on another
+# grid of the same rank count (2 x 1 and 1 x 2 give slabs of one length on a 24 x 24 x-z grid) is
+# refused with the grid to set, and continues on that grid.
+CH=(--set grid.cells=[24,12,24] --set output.plots=false -q)
+$MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=4 \
+  --output grid21 >/dev/null 2>&1 || fail "2 x 1 run"
+expect_status 1 "restart on another process grid is refused" -- \
+  $MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[1,2]" --set time.max_steps=8 \
+  --restart grid21/checkpoint
+expect_in_stderr "set grid.ranks = [2, 1]"
+$MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=8 \
+  --restart grid21/checkpoint >/dev/null 2>&1 && pass "restart on the grid it was written on" || fail "restart on 2 x 1"
 
 # SIGTERM: checkpoint and clean exit, then continue to the end.
 "$TURBID" run "$CASE" "${COMMON[@]}" --set time.end=1000 --output sig >/dev/null 2>&1 &
