@@ -25,11 +25,12 @@ TEST(AutoProcessGrid, TwoRanksFollowTheMeasuredCosts) {
   EXPECT_EQ(grid_for(288, 8, 2), std::make_pair(2, 1));    // the paper channel's coarse mesh (48 % faster in x)
   EXPECT_EQ(grid_for(1211, 31, 2), std::make_pair(2, 1));  // the paper's mesh
   EXPECT_EQ(grid_for(160, 40, 2), std::make_pair(2, 1));   // the tie (measured alike) keeps x
+  EXPECT_EQ(grid_for(96, 40, 2), std::make_pair(1, 2));    // z 96 < x 160 (x's term only where x is split)
 }
 
 TEST(AutoProcessGrid, SplitsOnlyWhereEachRankKeepsTwoGhostWidths) {
   EXPECT_EQ(grid_for(64, 1, 2), std::make_pair(2, 1));  // 2-D grids never split z
-  EXPECT_EQ(grid_for(64, 6, 2), std::make_pair(2, 1));  // 3 planes per rank < 2 ng = 4
+  EXPECT_EQ(grid_for(16, 6, 2), std::make_pair(2, 1));  // z would cost less (16 < 24), but 3 planes per rank < 2 ng = 4
   EXPECT_EQ(grid_for(6, 64, 2), std::make_pair(1, 2));  // nx too short for x
   const auto [px, pz] = grid_for(64, 64, 4);            // 4 ranks: 4 x 1 costs 256, 2 x 2 160, 1 x 4 64
   EXPECT_EQ(px * pz, 4);
