@@ -2,7 +2,8 @@
 // (stretched y, Smagorinsky + van Driest, an inflow patch, convective outflow, no-slip side
 // walls, a settling scalar with buoyancy, random initial noise) runs 12 steps on a 1-rank
 // communicator and on both ranks, split along x and along z; the gathered fields must agree to
-// 1e-11 relative. (The FFT plans may differ between layouts, so bitwise equality is not
+// 1e-11 relative; so must a periodic x-z channel with two settling classes (below). (The FFT
+// plans may differ between layouts, so bitwise equality is not
 // expected; 1e-11 is round-off amplified over 36 stage projections.)
 #include <gtest/gtest.h>
 
@@ -43,11 +44,60 @@ perturbation = 0.003
 )";
 }
 
-std::vector<std::vector<double>> run(int px, int pz, MPI_Comm comm) {
-  auto sim = make_sim(case_text(px, pz), comm);
+// Periodic in x and z (the channel benchmark's set-up), with two settling classes, one of them
+// hindered, and the dynamic Sc_sgs: on a 1 x 2 grid one rank spans the periodic x, the transport
+// sweep writes the scalars' x ghosts itself, and the z halos cross the ranks.
+std::string periodic_case_text(int px, int pz) {
+  return R"(
+[domain]
+length = [0.2, 0.1, 0.2]
+body_force = [0.002, 0.0, 0.0]
+[grid]
+cells = [16, 10, 16]
+stretching = "tanh_both"
+beta = 1.5
+ranks = [)" + std::to_string(px) + ", " + std::to_string(pz) + R"(]
+[time]
+end = 10.0
+[les]
+model = "smagorinsky"
+schmidt_sgs_model = "dynamic"
+[[scalars]]
+name = "fine"
+diameter = 2.0e-5
+[[scalars.box]]
+x = [0.0, 0.2]
+y = [0.0, 0.04]
+z = [0.0, 0.1]
+value = 0.004
+[[scalars]]
+name = "coarse"
+diameter = 8.0e-5
+hindered = true
+[[scalars.box]]
+x = [0.0, 0.1]
+y = [0.0, 0.05]
+z = [0.0, 0.2]
+value = 0.006
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+y_hi = { type = "free_slip" }
+[initial]
+velocity = [0.05, 0.0, 0.0]
+perturbation = 0.005
+)";
+}
+
+std::vector<std::vector<double>> run(int px, int pz, MPI_Comm comm, bool periodic = false) {
+  auto sim = make_sim(periodic ? periodic_case_text(px, pz) : case_text(px, pz), comm);
   for (int n = 0; n < 12; ++n) advance(*sim, 0.02);
-  return {gather(*sim, sim->st.u), gather(*sim, sim->st.v), gather(*sim, sim->st.w), gather(*sim, sim->st.c[0]),
-          gather(*sim, sim->st.nu_t)};
+  std::vector<std::vector<double>> out = {gather(*sim, sim->st.u), gather(*sim, sim->st.v), gather(*sim, sim->st.w),
+                                          gather(*sim, sim->st.nu_t)};
+  for (const Field& c : sim->st.c) out.push_back(gather(*sim, c));
+  return out;
 }
 
 }  // namespace
@@ -57,11 +107,25 @@ TEST(FlowMpi, TwoRanksMatchOneRank) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   ASSERT_EQ(size, 2) << "run with mpiexec -n 2";
   const auto serial = run(1, 1, MPI_COMM_SELF);
-  const char* names[] = {"u", "v", "w", "mud", "nu_t"};
+  const char* names[] = {"u", "v", "w", "nu_t", "mud"};
   for (auto [px, pz] : {std::pair{2, 1}, std::pair{1, 2}}) {
     const auto parallel = run(px, pz, MPI_COMM_WORLD);
     for (int q = 0; q < 5; ++q)
       EXPECT_LT(max_rel_diff(serial[q], parallel[q]), 1e-11) << names[q] << " with " << px << " x " << pz << " ranks";
   }
   EXPECT_GT(max_rel_diff(serial[0], std::vector<double>(serial[0].size(), 0.0)), 0.0);  // the flow is not trivial
+}
+
+TEST(FlowMpi, PeriodicChannelWithClassesMatchesOneRankOnBothSplits) {
+  int size = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  ASSERT_EQ(size, 2) << "run with mpiexec -n 2";
+  const auto serial = run(1, 1, MPI_COMM_SELF, true);
+  const char* names[] = {"u", "v", "w", "nu_t", "fine", "coarse"};
+  for (auto [px, pz] : {std::pair{1, 2}, std::pair{2, 1}}) {
+    const auto parallel = run(px, pz, MPI_COMM_WORLD, true);
+    for (int q = 0; q < 6; ++q)
+      EXPECT_LT(max_rel_diff(serial[q], parallel[q]), 1e-11) << names[q] << " with " << px << " x " << pz << " ranks";
+  }
+  EXPECT_GT(max_rel_diff(serial[5], std::vector<double>(serial[5].size(), 0.0)), 0.0);
 }
