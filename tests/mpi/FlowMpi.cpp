@@ -3,8 +3,8 @@
 // walls, a settling scalar with buoyancy, random initial noise) runs 12 steps on a 1-rank
 // communicator and on both ranks, split along x and along z; the gathered fields must agree to
 // 1e-11 relative; so must a periodic x-z channel with two settling classes (below). (The FFT
-// plans may differ between layouts, so bitwise equality is not
-// expected; 1e-11 is round-off amplified over 36 stage projections.)
+// plans may differ between layouts, so bitwise equality is not expected; 1e-11 is round-off
+// amplified over 36 stage projections.)
 #include <gtest/gtest.h>
 
 #include <cmath>
