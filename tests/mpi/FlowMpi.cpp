@@ -44,56 +44,14 @@ perturbation = 0.003
 )";
 }
 
-// Periodic in x and z (the channel benchmark's set-up), with two settling classes, one of them
-// hindered, and the dynamic Sc_sgs: on a 1 x 2 grid one rank spans the periodic x, the transport
-// sweep writes the scalars' x ghosts itself, and the z halos cross the ranks.
-std::string periodic_case_text(int px, int pz) {
-  return R"(
-[domain]
-length = [0.2, 0.1, 0.2]
-body_force = [0.002, 0.0, 0.0]
-[grid]
-cells = [16, 10, 16]
-stretching = "tanh_both"
-beta = 1.5
-ranks = [)" + std::to_string(px) + ", " + std::to_string(pz) + R"(]
-[time]
-end = 10.0
-[les]
-model = "smagorinsky"
-schmidt_sgs_model = "dynamic"
-[[scalars]]
-name = "fine"
-diameter = 2.0e-5
-[[scalars.box]]
-x = [0.0, 0.2]
-y = [0.0, 0.04]
-z = [0.0, 0.1]
-value = 0.004
-[[scalars]]
-name = "coarse"
-diameter = 8.0e-5
-hindered = true
-[[scalars.box]]
-x = [0.0, 0.1]
-y = [0.0, 0.05]
-z = [0.0, 0.2]
-value = 0.006
-[boundary]
-x_lo = { type = "periodic" }
-x_hi = { type = "periodic" }
-z_lo = { type = "periodic" }
-z_hi = { type = "periodic" }
-y_hi = { type = "free_slip" }
-[initial]
-velocity = [0.05, 0.0, 0.0]
-perturbation = 0.005
-)";
-}
-
 std::vector<std::vector<double>> run(int px, int pz, MPI_Comm comm, bool periodic = false) {
-  auto sim = make_sim(periodic ? periodic_case_text(px, pz) : case_text(px, pz), comm);
-  for (int n = 0; n < 12; ++n) advance(*sim, 0.02);
+  // periodic: the channel benchmark's set-up with two classes (support/flow_case.hpp); on a
+  // 1 x 2 grid one rank spans the periodic x, the transport sweep writes the scalars' x ghosts
+  // itself, and the z halos cross the ranks.
+  const std::string ranks = "ranks = [" + std::to_string(px) + ", " + std::to_string(pz) + "]";
+  auto sim = make_sim(periodic ? periodic_two_class_case(ranks) : case_text(px, pz), comm);
+  // (stable_dt is a global maximum, the same on any layout)
+  for (int n = 0; n < 12; ++n) advance(*sim, periodic ? stable_dt(*sim) : 0.02);
   std::vector<std::vector<double>> out = {gather(*sim, sim->st.u), gather(*sim, sim->st.v), gather(*sim, sim->st.w),
                                           gather(*sim, sim->st.nu_t)};
   for (const Field& c : sim->st.c) out.push_back(gather(*sim, c));
@@ -121,7 +79,7 @@ TEST(FlowMpi, PeriodicChannelWithClassesMatchesOneRankOnBothSplits) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   ASSERT_EQ(size, 2) << "run with mpiexec -n 2";
   const auto serial = run(1, 1, MPI_COMM_SELF, true);
-  const char* names[] = {"u", "v", "w", "nu_t", "fine", "coarse"};
+  const char* names[] = {"u", "v", "w", "nu_t", "a", "b"};
   for (auto [px, pz] : {std::pair{1, 2}, std::pair{2, 1}}) {
     const auto parallel = run(px, pz, MPI_COMM_WORLD, true);
     for (int q = 0; q < 6; ++q)

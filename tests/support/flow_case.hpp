@@ -19,6 +19,53 @@ inline std::unique_ptr<Simulation> make_sim(const std::string& toml_text, MPI_Co
   return make_simulation(c, comm, log);
 }
 
+// A small periodic x-z channel (the channel benchmark's set-up: body force, stretched y,
+// Smagorinsky with the dynamic Sc_sgs) with two settling classes, the second one hindered, each
+// in a box near the bed. [grid] and [time] take extra lines (process grid, implicit diffusion).
+inline std::string periodic_two_class_case(const std::string& grid_extra = "", const std::string& time_extra = "") {
+  return R"(
+[domain]
+length = [0.2, 0.1, 0.1]
+body_force = [0.002, 0.0, 0.0]
+[grid]
+cells = [16, 12, 8]
+stretching = "tanh_both"
+beta = 1.5
+)" + grid_extra + R"(
+[time]
+end = 1.0
+)" + time_extra + R"(
+[les]
+model = "smagorinsky"
+schmidt_sgs_model = "dynamic"
+[[scalars]]
+name = "a"
+diameter = 30.0e-6
+[[scalars.box]]
+x = [0.1, 0.2]
+y = [0.0, 0.05]
+z = [0.0, 0.1]
+value = 0.002
+[[scalars]]
+name = "b"
+diameter = 60.0e-6
+hindered = true
+[[scalars.box]]
+x = [0.1, 0.2]
+y = [0.0, 0.05]
+z = [0.0, 0.1]
+value = 0.003
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[initial]
+velocity = [0.05, 0.0, 0.0]
+perturbation = 0.01
+)";
+}
+
 using Fn3 = std::function<double(double, double, double)>;
 
 // Sets u, v, w on their faces from functions of (x, y, z) and refreshes the ghosts.

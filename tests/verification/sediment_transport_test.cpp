@@ -254,46 +254,7 @@ perturbation = 0.01
 // against apply_scalar_bc with the full exchange, to the last bit.
 TEST(SedimentGhosts, PeriodicXGhostsAfterStepMatchAFullFill) {
   for (const char* implicit : {"false", "true"}) {
-    auto sim = make_sim(std::string(R"(
-[domain]
-length = [0.2, 0.1, 0.1]
-body_force = [0.002, 0.0, 0.0]
-[grid]
-cells = [16, 12, 8]
-stretching = "tanh_both"
-beta = 1.5
-[time]
-end = 1.0
-implicit_vertical_diffusion = )") + implicit + R"(
-[les]
-model = "smagorinsky"
-schmidt_sgs_model = "dynamic"
-[[scalars]]
-name = "a"
-diameter = 30.0e-6
-[[scalars.box]]
-x = [0.1, 0.2]
-y = [0.0, 0.05]
-z = [0.0, 0.1]
-value = 0.002
-[[scalars]]
-name = "b"
-diameter = 60.0e-6
-hindered = true
-[[scalars.box]]
-x = [0.1, 0.2]
-y = [0.0, 0.05]
-z = [0.0, 0.1]
-value = 0.003
-[boundary]
-x_lo = { type = "periodic" }
-x_hi = { type = "periodic" }
-z_lo = { type = "periodic" }
-z_hi = { type = "periodic" }
-[initial]
-velocity = [0.05, 0.0, 0.0]
-perturbation = 0.01
-)");
+    auto sim = make_sim(periodic_two_class_case("", std::string("implicit_vertical_diffusion = ") + implicit));
     Simulation& s = *sim;
     for (int n = 0; n < 5; ++n) advance(s, stable_dt(s));
     for (std::size_t q = 0; q < s.st.c.size(); ++q) {
