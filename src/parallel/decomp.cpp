@@ -17,14 +17,8 @@ void split_evenly(int n, int p, std::vector<int>& start, std::vector<int>& count
   }
 }
 
-// The automatic process grid px x pz = size: the one with the cheapest halo exchange per rank,
-// among those that leave every rank at least 2 ng cells along each split axis (else the old
-// rule: split x, and move factors to z while x runs short). An x halo is ng strided values
-// per (j, k) row that are packed and unpacked, a z halo whole contiguous planes sent in place;
-// per unit of halo the x exchange cost about four times the z exchange (measured on 2 ranks,
-// bench/RESULTS.md 2026-12-15: 80 x 80 and 40 x 160 (x, z) cells ran faster split in z, 288 x 8
-// split in x, 160 x 40 alike), so the cost is 4 nz/pz for a split x plus nx/px for a split z
-// (the ny of both cancels). A tie keeps the larger px.
+// The automatic process grid of the first versions: split x, and move factors to z while x
+// has fewer than 2 ng cells per rank.
 void x_first_process_grid(const Grid& g, int size, int& px, int& pz) {
   px = size;
   pz = 1;
@@ -36,19 +30,30 @@ void x_first_process_grid(const Grid& g, int size, int& px, int& pz) {
   }
 }
 
+// The automatic process grid px x pz = size: the one with the cheapest halo exchange per rank,
+// among those that leave every rank at least 2 ng cells along each split axis (failing that, at
+// least ng, what make_decomp accepts; failing both, the x-first rule, which make_decomp then
+// refuses). An x halo is ng strided values per (j, k) row that are packed and unpacked, a z halo
+// whole contiguous planes sent in place; per unit of halo the x exchange cost about four times
+// the z exchange (measured on 2 ranks, bench/RESULTS.md 2026-12-15: 80 x 80 and 40 x 160 (x, z)
+// cells ran faster split in z, 288 x 8 split in x, 160 x 40 alike), so the cost is 4 nz/pz for
+// a split x plus nx/px for a split z (the ny of both cancels). A tie keeps the larger px.
 void auto_process_grid(const Grid& g, int size, int& px, int& pz) {
   x_first_process_grid(g, size, px, pz);
-  double best = -1.0;
-  for (int x = size; x >= 1; --x) {
-    if (size % x) continue;
-    const int z = size / x;
-    if ((x > 1 && g.nx / x < 2 * g.ng) || (z > 1 && g.nz / z < 2 * g.ng)) continue;
-    const double cost = (x > 1 ? 4.0 * g.nz / z : 0.0) + (z > 1 ? double(g.nx) / x : 0.0);
-    if (best < 0.0 || cost < best) {
-      best = cost;
-      px = x;
-      pz = z;
+  for (const int need : {2 * g.ng, g.ng}) {
+    double best = -1.0;
+    for (int x = size; x >= 1; --x) {
+      if (size % x) continue;
+      const int z = size / x;
+      if ((x > 1 && g.nx / x < need) || (z > 1 && g.nz / z < need)) continue;
+      const double cost = (x > 1 ? 4.0 * g.nz / z : 0.0) + (z > 1 ? double(g.nx) / x : 0.0);
+      if (best < 0.0 || cost < best) {
+        best = cost;
+        px = x;
+        pz = z;
+      }
     }
+    if (best >= 0.0) return;
   }
 }
 

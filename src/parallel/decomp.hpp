@@ -40,10 +40,10 @@ void split_evenly(int n, int p, std::vector<int>& start, std::vector<int>& count
 // (auto_process_grid); one of them 0: the other divides the ranks.
 Decomp make_decomp(MPI_Comm world, const Grid& g, bool periodic_x, bool periodic_z, int px = 0, int pz = 0);
 // The automatic process grid px x pz = size for grid g: the cheapest halo exchange per rank (see
-// decomp.cpp), with at least 2 ng cells per rank along each split axis where possible.
+// decomp.cpp), with at least 2 ng (else ng) cells per rank along each split axis where possible.
 void auto_process_grid(const Grid& g, int size, int& px, int& pz);
-// The automatic process grid before 2026-12-15 (and the fallback of auto_process_grid): split x,
-// moving factors to z while x has fewer than 2 ng cells per rank.
+// The automatic process grid before 2026-12-15 (and the last fallback of auto_process_grid):
+// split x, moving factors to z while x has fewer than 2 ng cells per rank.
 void x_first_process_grid(const Grid& g, int size, int& px, int& pz);
 void free_decomp(Decomp& d);
 

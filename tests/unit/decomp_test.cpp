@@ -36,5 +36,6 @@ TEST(AutoProcessGrid, SplitsOnlyWhereEachRankKeepsTwoGhostWidths) {
   EXPECT_EQ(px * pz, 4);
   EXPECT_EQ(std::make_pair(px, pz), std::make_pair(1, 4));
   EXPECT_EQ(grid_for(256, 16, 4), std::make_pair(4, 1));  // 4 x 1: 64, 2 x 2: 32 + 128, 1 x 4: 256
+  EXPECT_EQ(grid_for(6, 6, 4), std::make_pair(2, 2));     // 2 ng fits nowhere, ng (3 >= 2) does: 2 x 2
   EXPECT_EQ(grid_for(5, 5, 3), std::make_pair(1, 3));     // nothing fits: the old rule (x, then z; make_decomp refuses)
 }
