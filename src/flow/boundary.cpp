@@ -147,9 +147,7 @@ void plane_combine(Field& q, const FaceCells& fc, int dst, int src, double ub = 
 
 // Plane index n of a face's axis set to value over the cells for_face visits.
 void plane_fill(Field& q, const FaceCells& fc, int n, double value) {
-  const int ng = q.ng, k_ghosts = fc.axis == 2 ? ng : 0;
-  for (int t2 = -k_ghosts; t2 < fc.n2 + k_ghosts; ++t2)
-    for (int t1 = -ng; t1 < fc.n1 + ng; ++t1) ref(q, fc.axis, n, t1, t2) = value;
+  for_face(fc, q.ng, [&](int t1, int t2, std::size_t) { ref(q, fc.axis, n, t1, t2) = value; });
 }
 
 }  // namespace

@@ -45,13 +45,13 @@ struct SedimentModel {
 SedimentModel make_sediment_model(const Config& c, const Field& like, int nx, int nz,
                                   std::vector<std::vector<double>>& deposit);
 
-// The mixture excess density sum_k R_k c_k into sed.mixture[0] (two or more scalars), and with
-// hindrance_too the Richardson-Zaki factors of the total solids fraction into sed.hindrance
-// (when a class is hindered); ghosts included, classes summed in their order.
 // The bed-exchange arrays of scalar s for its transport sweep: hindrance factors, erosion and
 // net-deposition maps where the class has them.
 BedExchange bed_exchange(SedimentModel& sed, int s);
 
+// The mixture excess density sum_k R_k c_k into sed.mixture[0] (two or more scalars), and with
+// hindrance_too the Richardson-Zaki factors of the total solids fraction into sed.hindrance
+// (when a class is hindered); ghosts included, classes summed in their order.
 void update_stage_sums(SedimentModel& sed, const std::vector<double>& excess_density_ratio, const std::vector<Field>& c,
                        bool hindrance_too);
 
