@@ -45,13 +45,15 @@ void run(const char* path, int reps, bool warm) {
     for (std::size_t s = 0; s < ns; ++s) {
       if (!warm)
         for (std::size_t q = 0; q < flush.size(); q += 8) sink += flush[q];
-      const ScalarSweepItem it{&sim->scalars[s], int(s), &sim->st.c[s], &sim->c0[s], &sim->fc[s], bed_exchange(sed, int(s))};
+      // (in place, as the step's second and third stages; each repetition advances c by a stage)
+      Field& c = sim->st.c[s];
+      const ScalarSweepItem it{&sim->scalars[s], int(s), &c, &sim->c0[s], &c, bed_exchange(sed, int(s))};
       WallTimer t;
       scalar_stage(sim->grid, sim->ext, sim->bnd, sim->st.u, sim->st.v, sim->st.w, sed.alpha_sgs, it,
                    StageUpdate{0.75, 0.25, 1e-4});
       best[s] = std::min(best[s], t.seconds());
       WallTimer tb;
-      apply_scalar_bc(sim->bnd, sim->decomp, sim->fc[s], int(s));
+      apply_scalar_bc(sim->bnd, sim->decomp, c, int(s));
       best_bc[s] = std::min(best_bc[s], tb.seconds());
     }
   if (sink == 0.0) std::printf("-\n");

@@ -124,7 +124,6 @@ std::unique_ptr<Simulation> make_simulation(const Config& c, MPI_Comm comm, Log 
   sim->schmidt_sgs = c.schmidt_sgs;
   st.c.assign(c.scalars.size(), Field(nx, ny, nz, ng));
   sim->c0 = st.c;
-  sim->fc = st.c;
   st.budget.assign(c.scalars.size(), ScalarBudget{});
   sim->sediment = make_sediment_model(c, st.u, nx, nz, st.deposit);
   initial_condition(*sim);

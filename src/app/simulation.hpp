@@ -39,7 +39,7 @@ struct Simulation {
   // the SGS diffusivity) or the constant schmidt_sgs.
   bool dynamic_schmidt = false;
   double schmidt_sgs = 1.0;
-  std::vector<Field> c0, fc;
+  std::vector<Field> c0;  // scalars at the start of the step (the first stage's output, swapped in)
   SedimentModel sediment;  // sediment classes, bed exchange and their work arrays
   double max_initial_scalar_divergence = 0.0;
   double max_acceleration = 0.0;  // bound on buoyancy + body force [m/s2], limits dt from rest

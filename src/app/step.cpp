@@ -245,18 +245,19 @@ void advance(Simulation& sim, double dt) {
     clock.mark(Phase::Erosion);
     momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw);
     clock.mark(Phase::Momentum);
-    // Each scalar is written straight to its stage value in sim.fc and swapped in: the arrays
-    // rotate (c^n stays in sim.c0 from the first stage on), nothing is copied.
+    // Each scalar is written straight to its stage value, nothing is copied: the first stage
+    // writes c(1) into sim.c0 and swaps it in (c^n stays in sim.c0 for the later stages), which
+    // update c in place (the sweep has read each row before it writes it, scalar_transport.hpp).
     for (size_t s = 0; s < ns; ++s) {
-      const ScalarSweepItem it{&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], &sim.fc[s], bed_exchange(sed, int(s)), wrap_x};
+      Field* out = stage == 0 ? &sim.c0[s] : &st.c[s];
+      const ScalarSweepItem it{&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x};
       const BoundaryFlux bf = scalar_stage(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, it, StageUpdate{a, b, dt});
       ScalarBudget& bud = st.budget[s];
       bud.inflow += kBudgetWeight[stage] * dt * bf.inflow;
       bud.outflow += kBudgetWeight[stage] * dt * bf.outflow;
       bud.deposited += kBudgetWeight[stage] * dt * bf.deposited;
       bud.eroded += kBudgetWeight[stage] * dt * bf.eroded;
-      std::swap(st.c[s], sim.fc[s]);
-      if (stage == 0) std::swap(sim.fc[s], sim.c0[s]);
+      if (stage == 0) std::swap(st.c[s], sim.c0[s]);
     }
     clock.mark(Phase::Scalars);
     stage_update(st.u, sim.u0, sim.fu, a, b, dt, e.u_end, e.ny, e.nz);

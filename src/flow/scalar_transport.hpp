@@ -74,7 +74,11 @@ BoundaryFlux scalar_rhs(const Grid& g, const Extents& e, const Boundaries& b, co
 
 // One RK stage of one scalar, the update fused into the sweep: out = a c0 + b (c + dt rhs(c)) at
 // the local cells (ghosts of out are left to the boundary fill; c0 is not read when a = 0).
-// Returns the boundary fluxes of rhs, as scalar_rhs.
+// Returns the boundary fluxes of rhs, as scalar_rhs. out may be c or c0 (the step updates c in
+// place at its second and third stages, and writes the first into the array c0 is swapped from):
+// the sweep reads c only in the row it is on and in the rows and planes ahead of it (the lower
+// faces' slopes and fluxes are kept from the rows before), c0 only in its own row, and writes a
+// row after it has read it; a test compares in place with another output, bit for bit.
 struct StageUpdate {
   double a = 0.0, b = 1.0, dt = 0.0;
 };
@@ -83,7 +87,7 @@ struct ScalarSweepItem {
   int index = 0;  // scalar number (inflow values on the boundary)
   const Field* c = nullptr;
   const Field* c0 = nullptr;
-  Field* out = nullptr;  // must not be c or c0
+  Field* out = nullptr;  // may be c or c0 (see above)
   BedExchange bed;
   // Also fill the x ghosts of out's rows by the periodic wrap (one rank spans a periodic x;
   // nx >= ghost layers), while each row is in cache; apply_scalar_bc then skips the x exchange.

@@ -255,6 +255,7 @@ struct Uniform {
 struct PathDifference {
   double field = 0.0, net = 0.0, flux = 0.0;  // max relative differences
   double change = 0.0;                         // max |out - c| / max c: the update is not trivial
+  double in_place = 0.0;                       // max |fused in place - fused into another field|
   BoundaryFlux bf;                             // the fused path's fluxes
 };
 
@@ -322,6 +323,22 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
           Field out(like.nx, like.ny, like.nz, like.ng), rhs = out;
           const ScalarSweepItem item{&p, 0, &c, &c_start, &out, bed, false};
           const BoundaryFlux bf_f = scalar_stage(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, item, st);
+          // The same stage written over its input (as the step does at its second and third
+          // stages): the sweep reads each row of c before it writes it, so nothing changes.
+          Field in_place = c;
+          std::vector<double> net_in_place(erosion.size(), -3.0);
+          bed.net_deposition = net_in_place.data();
+          const ScalarSweepItem item_in_place{&p, 0, &in_place, &c_start, &in_place, bed, false};
+          const BoundaryFlux bf_i = scalar_stage(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, item_in_place, st);
+          for (int k = 0; k < e.nz; ++k)
+            for (int j = 0; j < e.ny; ++j)
+              for (int i = 0; i < e.nx; ++i)
+                worst.in_place = std::max(worst.in_place, std::abs(in_place(i, j, k) - out(i, j, k)));
+          for (std::size_t q = 0; q < erosion.size(); ++q)
+            worst.in_place = std::max(worst.in_place, std::abs(net_in_place[q] - net_fused[q]));
+          worst.in_place = std::max({worst.in_place, std::abs(bf_i.inflow - bf_f.inflow),
+                                     std::abs(bf_i.outflow - bf_f.outflow), std::abs(bf_i.deposited - bf_f.deposited),
+                                     std::abs(bf_i.eroded - bf_f.eroded)});
           bed.net_deposition = net_general.data();
           const BoundaryFlux bf_g = scalar_rhs(g, e, s.bnd, p, 0, s.st.u, s.st.v, s.st.w, alpha, c, rhs, bed);
           double diff = 0.0, change = 0.0;
@@ -372,7 +389,11 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
 // for the stage values, exactly 0 for the maps and fluxes, which both paths form in the same
 // code). A missing or wrong term of the fused sweep (the settling speed, the face's hindrance
 // factor, the z fluxes) changes stage values by 5-10 % of max c. The changes dt rhs are checked
-// to be O(max c) (measured 0.26-0.39) so that the comparison is not vacuous.
+// to be O(max c) (measured 0.26-0.39) so that the comparison is not vacuous. Each case is also
+// swept in place (out = c, as the step's second and third stages), which must give the same
+// stage values, maps and fluxes bit for bit: a kernel that read a row it has already written
+// (e.g. the lower y face's slope formed from the row below instead of kept from it, exact
+// otherwise) differs by 1e-3 of max c.
 TEST(Sweep3dFusedPath, MatchesTheGeneralPathOnRandomStates) {
   const std::string periodic = R"(
 [domain]
@@ -420,9 +441,10 @@ y_hi = { type = "free_slip" }
     for (std::uint64_t seed : {1u, 2u}) {
       const PathDifference w = compare_paths(*sim, seed, cases);
       std::printf("fused vs general path (%s, seed %d): stage values %.2e, net deposition %.2e, boundary fluxes "
-                  "%.2e (max |dt rhs| / max c = %.2f; in %.3e out %.3e dep %.3e ero %.3e m3/s)\n",
-                  name, int(seed), w.field, w.net, w.flux, w.change, w.bf.inflow, w.bf.outflow, w.bf.deposited,
+                  "%.2e, in place %.1e (max |dt rhs| / max c = %.2f; in %.3e out %.3e dep %.3e ero %.3e m3/s)\n",
+                  name, int(seed), w.field, w.net, w.flux, w.in_place, w.change, w.bf.inflow, w.bf.outflow, w.bf.deposited,
                   w.bf.eroded);
+      EXPECT_EQ(w.in_place, 0.0) << name;
       EXPECT_LT(w.field, 1e-13) << name;
       EXPECT_LT(w.net, 1e-13) << name;
       EXPECT_LT(w.flux, 1e-13) << name;
@@ -436,4 +458,43 @@ y_hi = { type = "free_slip" }
     }
   }
   EXPECT_EQ(cases, 2 * 2 * 24);
+}
+
+// The 2-D sweep (nz = 1, no z fluxes, every row on the general path) against the same reference,
+// and in place against into another field, on a stretched 2-D grid with an inflow and an outflow:
+// the same tolerances as above.
+TEST(SweepTwoD, MatchesTheGeneralPathAndRunsInPlace) {
+  auto sim = make_sim(R"(
+[domain]
+length = [0.027, 0.02, 1.0]
+[grid]
+cells = [13, 11, 1]
+stretching = "tanh_bottom"
+beta = 1.2
+[time]
+end = 1.0
+[les]
+model = "none"
+[[scalars]]
+name = "c"
+settling_velocity = 1.0e-3
+[boundary]
+x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
+x_hi = { type = "outflow" }
+y_hi = { type = "free_slip" }
+)");
+  ASSERT_TRUE(sim->ext.two_d);
+  int cases = 0;
+  for (std::uint64_t seed : {3u, 4u}) {
+    const PathDifference w = compare_paths(*sim, seed, cases);
+    std::printf("2-D sweep vs general path (seed %d): stage values %.2e, in place %.1e (max |dt rhs| / max c = %.2f)\n",
+                int(seed), w.field, w.in_place, w.change);
+    EXPECT_EQ(w.in_place, 0.0);
+    EXPECT_LT(w.field, 1e-13);
+    EXPECT_LT(w.net, 1e-13);
+    EXPECT_LT(w.flux, 1e-13);
+    EXPECT_GT(w.change, 0.05);
+    EXPECT_GT(w.bf.inflow, 0.0);
+  }
+  EXPECT_EQ(cases, 2 * 24);
 }
