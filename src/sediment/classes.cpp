@@ -143,11 +143,21 @@ void update_stage_sums(SedimentModel& sed, const std::vector<double>& excess_den
     weighted_sums<1>(a, w, out, n);
   }
   if (!solids) return;
-  // The Richardson-Zaki factors of each exponent from the total (the first one last, in place).
-  for (std::size_t h = sed.hindrance.size(); h-- > 0;) {
-    double* out = sed.hindrance[h].a.data();
-    const double n_rz = sed.hindrance_exponent[h];
-    for (std::size_t q = 0; q < n; ++q) out[q] = hindrance(total[q], n_rz);
+  // The Richardson-Zaki factors of each exponent from the total (the first one last, in place),
+  // row by row (x lines, ghosts included). Where the total is below 2^-54, 1 - c_total rounds to
+  // 1 and the factor is exactly 1: a row of such cells (clear water above and ahead of a
+  // current) is filled without the power function, which gives the same values bit for bit.
+  const std::size_t len = std::size_t(c[0].sy);
+  for (std::size_t r0 = 0; r0 < n; r0 += len) {
+    bool clear = true;
+    for (std::size_t q = r0; q < r0 + len; ++q) clear &= total[q] < 0x1p-54;
+    for (std::size_t h = sed.hindrance.size(); h-- > 0;) {
+      double* out = sed.hindrance[h].a.data();
+      const double n_rz = sed.hindrance_exponent[h];
+      if (clear) std::fill(out + r0, out + r0 + len, 1.0);
+      else
+        for (std::size_t q = r0; q < r0 + len; ++q) out[q] = hindrance(total[q], n_rz);
+    }
   }
 }
 

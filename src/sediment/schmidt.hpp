@@ -71,7 +71,9 @@ inline double dynamic_sgs_schmidt(double nu_sgs, double delta, double n2, const 
 // comparison would not be exact there), and the formula decides.
 inline bool sgs_schmidt_is_one(double nu_sgs, double delta, double n2, const SgsSchmidtConstants& c = {}) {
   const double q = c.c_e * nu_sgs * (1.0 / (14.5 * c.c_k * delta * delta));
-  return !(n2 > 0.0) || (nu_sgs > 0.0 && n2 >= std::numeric_limits<double>::min() && q * q >= n2);
+  // (bitwise, not short-circuit: the test is a select per cell, and a row's loop vectorises)
+  const bool not_stable = !(n2 > 0.0);
+  return not_stable | ((nu_sgs > 0.0) & (n2 >= std::numeric_limits<double>::min()) & (q * q >= n2));
 }
 
 }  // namespace turbid

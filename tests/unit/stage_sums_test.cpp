@@ -65,3 +65,43 @@ TEST(StageSums, MixtureAndTotalSolidsMatchAPlainSumForAnyClassCount) {
     EXPECT_EQ(sed.hindrance[0].a, before) << ns << " classes";
   }
 }
+
+// Rows of clear water (every total below 2^-54, where 1 - c rounds to 1) are filled with 1
+// without the power function: the factors must still be those of hindrance() bit for bit, for
+// two exponents, in rows that are clear (zeros, tiny and negative totals), rows with a single
+// cell at or just above the threshold (2^-54, 2^-53, 1e-12, where the factor is below 1) and
+// rows of ordinary totals. A threshold set too high (1e-10) fails it at the 1e-12 cell.
+TEST(StageSums, ClearWaterRowsGiveTheFactorsOfThePowerFunction) {
+  const int nx = 6, ny = 4, nz = 3, ng = 1;
+  std::vector<Field> c(2, Field(nx, ny, nz, ng));
+  const std::vector<double> ratio = {1.5, 1.5};
+  const double special[] = {0x1p-54, 0x1p-53, 1e-12, 0x1.fffffffffffffp-55};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> conc(0.0, 0.02);
+  const std::size_t len = std::size_t(c[0].sy), rows = c[0].a.size() / len;
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t q = r * len; q < (r + 1) * len; ++q) {
+      switch (r % 4) {
+        case 0: c[0].a[q] = 0.0; c[1].a[q] = (q % 3 == 0) ? 1e-300 : (q % 3 == 1 ? -1e-20 : 0.0); break;  // clear
+        case 1: c[0].a[q] = 0.0; c[1].a[q] = q == r * len + 2 ? special[(r / 4) % 4] : 0.0; break;       // one cell
+        default: c[0].a[q] = conc(rng); c[1].a[q] = conc(rng); break;                                     // suspension
+      }
+    }
+  SedimentModel sed;
+  sed.mixture.assign(1, Field(nx, ny, nz, ng));
+  sed.solid = {0, 1};
+  sed.hindrance_exponent = {4.65, 2.4};
+  sed.hindrance.assign(2, Field(nx, ny, nz, ng));
+  update_stage_sums(sed, ratio, c, true);
+  int below_one = 0, mismatches = 0;
+  for (std::size_t q = 0; q < c[0].a.size(); ++q) {
+    const double total = c[0].a[q] + c[1].a[q];
+    for (int h = 0; h < 2; ++h) {
+      const double expect = hindrance(total, sed.hindrance_exponent[h]);
+      mismatches += sed.hindrance[h].a[q] != expect;
+      below_one += expect < 1.0 && total < 1e-11;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(below_one, 0);  // the near-threshold cells are not all rounded to clear water
+}
