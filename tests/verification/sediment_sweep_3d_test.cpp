@@ -372,6 +372,26 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
   return worst;
 }
 
+// A settling class in a channel with an inflow at x_lo, an outflow at x_hi, a free-slip top and
+// walls at z (or a 2-D one with one cell in z), on a grid stretched towards the bed.
+std::string open_channel(const std::string& length, const std::string& cells) {
+  return "[domain]\nlength = " + length + "\n[grid]\ncells = " + cells + R"(
+stretching = "tanh_bottom"
+beta = 1.2
+[time]
+end = 1.0
+[les]
+model = "none"
+[[scalars]]
+name = "c"
+settling_velocity = 1.0e-3
+[boundary]
+x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
+x_hi = { type = "outflow" }
+y_hi = { type = "free_slip" }
+)";
+}
+
 }  // namespace
 
 // The fused 3-D sweep (interior_rest) does, operation for operation, the arithmetic of the
@@ -415,25 +435,7 @@ x_hi = { type = "periodic" }
 z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 )";
-  const std::string open = R"(
-[domain]
-length = [0.027, 0.02, 0.021]
-[grid]
-cells = [9, 11, 7]
-stretching = "tanh_bottom"
-beta = 1.2
-[time]
-end = 1.0
-[les]
-model = "none"
-[[scalars]]
-name = "c"
-settling_velocity = 1.0e-3
-[boundary]
-x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
-x_hi = { type = "outflow" }
-y_hi = { type = "free_slip" }
-)";
+  const std::string open = open_channel("[0.027, 0.02, 0.021]", "[9, 11, 7]");
   int cases = 0;
   for (const auto& [name, toml] : {std::pair{"periodic x, z", periodic}, std::pair{"inflow/outflow x, wall z", open}}) {
     auto sim = make_sim(toml);
@@ -464,25 +466,7 @@ y_hi = { type = "free_slip" }
 // and in place against into another field, on a stretched 2-D grid with an inflow and an outflow:
 // the same tolerances as above.
 TEST(SweepTwoD, MatchesTheGeneralPathAndRunsInPlace) {
-  auto sim = make_sim(R"(
-[domain]
-length = [0.027, 0.02, 1.0]
-[grid]
-cells = [13, 11, 1]
-stretching = "tanh_bottom"
-beta = 1.2
-[time]
-end = 1.0
-[les]
-model = "none"
-[[scalars]]
-name = "c"
-settling_velocity = 1.0e-3
-[boundary]
-x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
-x_hi = { type = "outflow" }
-y_hi = { type = "free_slip" }
-)");
+  auto sim = make_sim(open_channel("[0.027, 0.02, 1.0]", "[13, 11, 1]"));
   ASSERT_TRUE(sim->ext.two_d);
   int cases = 0;
   for (std::uint64_t seed : {3u, 4u}) {
