@@ -372,12 +372,12 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
   return worst;
 }
 
-// A settling class in a channel with an inflow at x_lo, an outflow at x_hi, a free-slip top and
-// walls at z (or a 2-D one with one cell in z), on a grid stretched towards the bed.
-std::string open_channel(const std::string& length, const std::string& cells) {
-  return "[domain]\nlength = " + length + "\n[grid]\ncells = " + cells + R"(
-stretching = "tanh_bottom"
-beta = 1.2
+// A settling class on a grid stretched towards the bed (no SGS model), with the given boundary
+// table lines.
+std::string settling_case(const std::string& length, const std::string& cells, const std::string& beta,
+                          const std::string& boundary) {
+  return "[domain]\nlength = " + length + "\n[grid]\ncells = " + cells + "\nstretching = \"tanh_bottom\"\nbeta = " +
+         beta + R"(
 [time]
 end = 1.0
 [les]
@@ -386,10 +386,16 @@ model = "none"
 name = "c"
 settling_velocity = 1.0e-3
 [boundary]
-x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
+)" + boundary;
+}
+
+// The same in a channel with an inflow at x_lo, an outflow at x_hi, a free-slip top and walls
+// at z (or a 2-D one with one cell in z).
+std::string open_channel(const std::string& length, const std::string& cells) {
+  return settling_case(length, cells, "1.2", R"(x_lo = { type = "inflow", velocity = 0.002, scalars = { c = 0.2 } }
 x_hi = { type = "outflow" }
 y_hi = { type = "free_slip" }
-)";
+)");
 }
 
 }  // namespace
@@ -415,26 +421,11 @@ y_hi = { type = "free_slip" }
 // (e.g. the lower y face's slope formed from the row below instead of kept from it, exact
 // otherwise) differs by 1e-3 of max c.
 TEST(Sweep3dFusedPath, MatchesTheGeneralPathOnRandomStates) {
-  const std::string periodic = R"(
-[domain]
-length = [0.03, 0.02, 0.024]
-[grid]
-cells = [12, 10, 8]
-stretching = "tanh_bottom"
-beta = 1.5
-[time]
-end = 1.0
-[les]
-model = "none"
-[[scalars]]
-name = "c"
-settling_velocity = 1.0e-3
-[boundary]
-x_lo = { type = "periodic" }
+  const std::string periodic = settling_case("[0.03, 0.02, 0.024]", "[12, 10, 8]", "1.5", R"(x_lo = { type = "periodic" }
 x_hi = { type = "periodic" }
 z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
-)";
+)");
   const std::string open = open_channel("[0.027, 0.02, 0.021]", "[9, 11, 7]");
   int cases = 0;
   for (const auto& [name, toml] : {std::pair{"periodic x, z", periodic}, std::pair{"inflow/outflow x, wall z", open}}) {
