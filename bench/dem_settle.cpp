@@ -9,10 +9,12 @@
 #include <string>
 
 #include "core/config_reader.hpp"
+#include "core/fp_mode.hpp"
 #include "particles/dem_run.hpp"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  turbid::flush_subnormals_to_zero();  // as turbid does (core/fp_mode.hpp)
   int rank = 0, size = 1, rc = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);

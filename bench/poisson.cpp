@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/field.hpp"
+#include "core/fp_mode.hpp"
 #include "core/grid.hpp"
 #include "flow/poisson_fft.hpp"
 #include "parallel/decomp.hpp"
@@ -70,6 +71,7 @@ void run(const Case& c, int px, int pz, int reps, int rank) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  turbid::flush_subnormals_to_zero();  // as turbid does (core/fp_mode.hpp)
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   const int px = argc > 2 ? std::atoi(argv[1]) : 0;

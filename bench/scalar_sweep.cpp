@@ -21,6 +21,7 @@
 
 #include "app/simulation.hpp"
 #include "core/config_reader.hpp"
+#include "core/fp_mode.hpp"
 #include "core/timer.hpp"
 
 using namespace turbid;
@@ -72,6 +73,7 @@ void run(const char* path, int reps, bool warm) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  turbid::flush_subnormals_to_zero();  // as turbid does (core/fp_mode.hpp)
   if (argc < 2) {
     std::fprintf(stderr, "usage: bench_scalar_sweep CASE.toml [REPS]\n");
     MPI_Finalize();

@@ -19,6 +19,7 @@
 
 #include "app/simulation.hpp"
 #include "core/config_reader.hpp"
+#include "core/fp_mode.hpp"
 #include "core/timer.hpp"
 
 using namespace turbid;
@@ -99,6 +100,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  turbid::flush_subnormals_to_zero();  // as turbid does (core/fp_mode.hpp)
   const int status = run(argc, argv);
   MPI_Finalize();
   return status;

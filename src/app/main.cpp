@@ -17,6 +17,7 @@
 #include "app/run_flow.hpp"
 #include "core/config.hpp"
 #include "core/config_reader.hpp"
+#include "core/fp_mode.hpp"
 #include "io/run_dir.hpp"
 #if __has_include("particles/dem_run.hpp")
 #include "particles/dem_run.hpp"
@@ -96,6 +97,7 @@ std::string override_of(const std::string& message, const std::vector<std::strin
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  turbid::flush_subnormals_to_zero();  // subnormal doubles as 0 (core/fp_mode.hpp)
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 
