@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 namespace turbid {
 
@@ -18,11 +20,40 @@ inline void slope_row(int i0, int i1, const double* cr, std::ptrdiff_t st, doubl
 }
 
 // Advective + diffusive flux through the face between cells with values c0, c1 and half slopes
-// h0, h1; kface = kappa + mean SGS diffusivity.
-inline double face_flux(double vel, double c0, double c1, double h0, double h1, double kface, double inv_h) {
-  const double cf = vel >= 0.0 ? c0 + h0 : c1 - h1;
+// h0, h1; kface = kappa + mean SGS diffusivity. T: double or Vec4.
+template <class T>
+inline T face_flux(T vel, T c0, T c1, T h0, T h1, T kface, double inv_h) {
+  const T cf = vel >= T{} ? c0 + h0 : c1 - h1;
   return vel * cf - kface * (c1 - c0) * inv_h;
 }
+
+// Four doubles (GCC/Clang vector extension: SIMD registers where the target has them, scalar
+// code otherwise), for the loop that carries the x slopes and fluxes from one group of four cells
+// to the next in registers (RowSweep::interior_row). Every operation on a Vec4 is the scalar
+// operation lane by lane, so the results are those of the scalar code bit for bit.
+using Vec4 = double __attribute__((vector_size(32)));
+template <class T>
+inline T load(const double* p) {
+  if constexpr (std::is_same_v<T, double>) {
+    return *p;
+  } else {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+}
+template <class T>
+inline void store(double* p, T v) {
+  if constexpr (std::is_same_v<T, double>) *p = v;
+  else std::memcpy(p, &v, sizeof v);
+}
+// std::min's choice, (b < a) ? b : a, for doubles and Vec4.
+template <class T>
+inline T min_of(T a, T b) {
+  return b < a ? b : a;
+}
+// {prev[3], cur[0], cur[1], cur[2]}: the values of the cells (or faces) one to the left.
+inline Vec4 shift_in(Vec4 prev, Vec4 cur) { return __builtin_shufflevector(prev, cur, 3, 4, 5, 6); }
 
 // Fluxes through the faces between cells i and i + st of one row, for i in [i0, i1): vel, cr and
 // ar point at the row's face velocity, scalar and SGS diffusivity, s0 and s1 at the slopes of
@@ -98,6 +129,15 @@ class RowSweep {
     const double* vr = &v_(0, j, k);
     const double* ar = &al_(0, j, k);
     const double* cr = &(*it_.c)(0, j, k);
+    // y fluxes: the bed below row 0 (settling out, erosion in) first
+    if (j == 0) bed_row(k, cr);
+    if constexpr (kThreeD && kFused)
+      if (j < ny - 1 && (k < nz_ - 1 || !b_.face[5].owned)) {
+        const bool start = st_.a != 0.0;
+        if (hindered_) start ? interior_row<true, true>(k, j, cr) : interior_row<true, false>(k, j, cr);
+        else start ? interior_row<false, true>(k, j, cr) : interior_row<false, false>(k, j, cr);
+        return;
+      }
     double* fx = fx_.data();
     // x fluxes at faces i - 1/2, i = 0..nx (fx[i]), from the slopes of cells -1..nx (sx[i + 1])
     slope_row(-1, nx + 1, cr, 1, sx_.data() + 1);
@@ -105,14 +145,6 @@ class RowSweep {
     if (xlo.owned) fx[0] = boundary_face_flux(xlo, xlo.at(j, k), it_.index, ur[-1], cr[0], kap, idx, 1.0, bf_);
     if (xhi.owned)
       fx[nx] = boundary_face_flux(xhi, xhi.at(j, k), it_.index, ur[nx - 1], cr[nx - 1], kap, idx, -1.0, bf_);
-    // y fluxes: the bed below row 0 (settling out, erosion in), then the top face of this row
-    if (j == 0) bed_row(k, cr);
-    if constexpr (kThreeD && kFused)
-      if (j < ny - 1 && (k < nz_ - 1 || !b_.face[5].owned)) {
-        if (hindered_) interior_rest<true>(k, j, cr);
-        else interior_rest<false>(k, j, cr);
-        return;
-      }
     double* fyh = fy_hi_.data();
     if (j == ny - 1) {
       std::fill(fy_hi_.begin(), fy_hi_.end(), 0.0);  // nothing crosses the top (free surface or lid)
@@ -161,48 +193,87 @@ class RowSweep {
   }
 
  private:
-  // The rest of row(k, j) for a row with interior top y and z faces, in one loop: the y and z
-  // slopes of the cells above, the top y and z fluxes and the stage update, with nothing but
-  // the rolling bottom slopes and fluxes kept in arrays (updated in place). The same arithmetic
-  // as the general path of row(), operation for operation.
-  template <bool kHindered>
-  void interior_rest(int k, int j, const double* cr) {
+  // Row (k, j) when its top y and z faces are interior, in one loop over groups of four cells
+  // (Vec4): the x slopes and fluxes, the y and z slopes of the cells above and ahead, the top y
+  // and z fluxes and the stage update, with nothing but the rolling bottom y and z slopes and
+  // fluxes kept in arrays (updated in place). A group's x slopes and its cells' lower x fluxes
+  // are the previous group's upper ones shifted by one lane, so each is computed once and none
+  // goes through memory. A scalar tail with the same function does the last nx % 4 cells (and
+  // the last cell where this rank owns the x-hi face, whose flux is the boundary's). The same
+  // arithmetic as the general path of row(), operation for operation. kStart: the stage has an
+  // a c0 term.
+  template <bool kHindered, bool kStart>
+  void interior_row(int k, int j, const double* cr) {
     const int nx = nx_;
     const std::ptrdiff_t sy = u_.sy, sz = u_.sz;
     const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz, idyf = 1.0 / g_.dyf[j], idyc = idyc_scale_ / g_.dyc[j];
     const double kap = kap_, ws = ws_;
+    const FaceCells& xlo = b_.face[0];
+    const FaceCells& xhi = b_.face[1];
+    const double* ur = &u_(0, j, k);
     const double* vr = &v_(0, j, k);
     const double* wr = &w_(0, j, k);
     const double* ar = &al_(0, j, k);
     const double* hr = kHindered ? &(*hf_)(0, j, k) : nullptr;
-    const double* fx = fx_.data();
+    const double* c0 = kStart ? &(*it_.c0)(0, j, k) : nullptr;
     double* syl = sy_lo_.data();
     double* fyl = fy_lo_.data();
     double* szl = &sz_lo_[std::size_t(j) * nx];
     double* fzl = &fz_lo_[std::size_t(j) * nx];
     double* o = &(*it_.out)(0, j, k);
     const StageUpdate st = st_;
-    auto body = [&](int i) {
-      const double syh = van_leer_half(cr[i + sy] - cr[i], cr[i + 2 * sy] - cr[i + sy]);
-      const double vel = kHindered ? vr[i] - ws * std::min(hr[i], hr[i + sy]) : vr[i] - ws;
-      const double fyh = face_flux(vel, cr[i], cr[i + sy], syl[i], syh, kap + 0.5 * (ar[i] + ar[i + sy]), idyc);
-      const double szh = van_leer_half(cr[i + sz] - cr[i], cr[i + 2 * sz] - cr[i + sz]);
-      const double fzh = face_flux(wr[i], cr[i], cr[i + sz], szl[i], szh, kap + 0.5 * (ar[i] + ar[i + sz]), idz);
-      double r = -(fx[i + 1] - fx[i]) * idx - (fyh - fyl[i]) * idyf;
-      r -= (fzh - fzl[i]) * idz;
-      syl[i] = syh;
-      fyl[i] = fyh;
-      szl[i] = szh;
-      fzl[i] = fzh;
-      return r;
+    // The stage value of cells i.. (one or four), given their lower and upper x fluxes.
+    auto cell = [&]<class T>(int i, T fx_lo, T fx_hi) {
+      const T c = load<T>(cr + i), cy1 = load<T>(cr + i + sy), cz1 = load<T>(cr + i + sz);
+      const T syh = van_leer_half(cy1 - c, load<T>(cr + i + 2 * sy) - cy1);
+      T vel;
+      if constexpr (kHindered) vel = load<T>(vr + i) - ws * min_of(load<T>(hr + i), load<T>(hr + i + sy));
+      else vel = load<T>(vr + i) - ws;
+      const T ai = load<T>(ar + i);
+      const T fyh = face_flux(vel, c, cy1, load<T>(syl + i), syh, kap + 0.5 * (ai + load<T>(ar + i + sy)), idyc);
+      const T szh = van_leer_half(cz1 - c, load<T>(cr + i + 2 * sz) - cz1);
+      const T fzh = face_flux(load<T>(wr + i), c, cz1, load<T>(szl + i), szh, kap + 0.5 * (ai + load<T>(ar + i + sz)), idz);
+      T r = -(fx_hi - fx_lo) * idx - (fyh - load<T>(fyl + i)) * idyf;
+      r -= (fzh - load<T>(fzl + i)) * idz;
+      store(syl + i, syh);
+      store(fyl + i, fyh);
+      store(szl + i, szh);
+      store(fzl + i, fzh);
+      if constexpr (kStart) store(o + i, st.a * load<T>(c0 + i) + st.b * (c + st.dt * r));
+      else store(o + i, st.b * (c + st.dt * r));
     };
-    if (st.a != 0.0) {
-      const double* c0 = &(*it_.c0)(0, j, k);
-#pragma GCC ivdep
-      for (int i = 0; i < nx; ++i) o[i] = st.a * c0[i] + st.b * (cr[i] + st.dt * body(i));
-    } else {
-#pragma GCC ivdep
-      for (int i = 0; i < nx; ++i) o[i] = st.b * (cr[i] + st.dt * body(i));
+    // x: the slope of cell 0 and the flux through face -1/2 (the boundary's where this rank owns it)
+    double s_lo = van_leer_half(cr[0] - cr[-1], cr[1] - cr[0]);
+    double f_lo = xlo.owned ? boundary_face_flux(xlo, xlo.at(j, k), it_.index, ur[-1], cr[0], kap, idx, 1.0, bf_)
+                            : face_flux(ur[-1], cr[-1], cr[0], van_leer_half(cr[-1] - cr[-2], cr[0] - cr[-1]), s_lo,
+                                        kap + 0.5 * (ar[-1] + ar[0]), idx);
+    const int vec_end = xhi.owned ? nx - 1 : nx;
+    int i = 0;
+    if (vec_end >= 4) {
+      Vec4 s_prev = {0.0, 0.0, 0.0, s_lo}, f_prev = {0.0, 0.0, 0.0, f_lo};
+      for (; i + 4 <= vec_end; i += 4) {
+        const Vec4 c = load<Vec4>(cr + i), c1 = load<Vec4>(cr + i + 1);
+        const Vec4 s_next = van_leer_half(c1 - c, load<Vec4>(cr + i + 2) - c1);  // cells i+1..i+4
+        const Vec4 f_hi = face_flux(load<Vec4>(ur + i), c, c1, shift_in(s_prev, s_next), s_next,
+                                    kap + 0.5 * (load<Vec4>(ar + i) + load<Vec4>(ar + i + 1)), idx);
+        cell(i, shift_in(f_prev, f_hi), f_hi);
+        s_prev = s_next;
+        f_prev = f_hi;
+      }
+      s_lo = s_prev[3];
+      f_lo = f_prev[3];
+    }
+    for (; i < nx; ++i) {
+      double f_hi;
+      if (i == nx - 1 && xhi.owned) {
+        f_hi = boundary_face_flux(xhi, xhi.at(j, k), it_.index, ur[nx - 1], cr[nx - 1], kap, idx, -1.0, bf_);
+      } else {
+        const double s_next = van_leer_half(cr[i + 1] - cr[i], cr[i + 2] - cr[i + 1]);
+        f_hi = face_flux(ur[i], cr[i], cr[i + 1], s_lo, s_next, kap + 0.5 * (ar[i] + ar[i + 1]), idx);
+        s_lo = s_next;
+      }
+      cell(i, f_lo, f_hi);
+      f_lo = f_hi;
     }
     wrap_x(o);
   }

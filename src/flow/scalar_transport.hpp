@@ -22,7 +22,10 @@
 // x, y and z face flux and each limited cell slope is computed once (the bottom y fluxes and
 // slopes are the previous row's top ones, the low z fluxes and slopes are kept as planes from the
 // previous k), the inner loops have no boundary branches (boundary faces are overwritten after
-// each row) and vectorise, the RK stage update is written by the same sweep (scalar_stage), and
+// each row) and vectorise; in the rows with interior top faces (nearly all of a 3-D run) one loop
+// over groups of four cells does everything, the x slopes and fluxes carried from group to group
+// in registers (a lane shift) rather than formed in a pass of their own; the RK stage update is
+// written by the same sweep (scalar_stage), and
 // the SGS diffusivity alpha = nu_t / Sc_t is one field computed once per step (sgs_diffusivity),
 // so the face diffusivity is kappa + (alpha_0 + alpha_1)/2 for every Schmidt-number model.
 // (Sweeping all classes at once, to read u, v, w and alpha once, was measured slower: the
@@ -99,9 +102,12 @@ BoundaryFlux scalar_stage(const Grid& g, const Extents& e, const Boundaries& b, 
 // Half the van Leer limited slope, psi(r) = (r + |r|)/(1 + |r|), written as a function of the
 // two one-sided differences: the step from the cell centre to its face value. (Exactly half of
 // 2 dm dp / (dm + dp): the factor 2 is exact in binary, so the kernel saves the multiply.)
-inline double van_leer_half(double dm, double dp) {
-  const double prod = dm * dp;
-  return prod > 0.0 ? prod / (dm + dp) : 0.0;
+// T is double or a vector of doubles (GCC/Clang vector extension, the sweep's x-fused loop):
+// the same operations lane by lane.
+template <class T>
+inline T van_leer_half(T dm, T dp) {
+  const T prod = dm * dp;
+  return prod > T{} ? prod / (dm + dp) : T{};
 }
 
 // Richardson-Zaki factor (1 - c)^n for the kernel: c <= 0 counts as clear water, c >= 1 stops

@@ -1,4 +1,4 @@
-// Verification of the 3-D fused sweep of the scalar transport (RowSweep::interior_rest in
+// Verification of the 3-D fused sweep of the scalar transport (RowSweep::interior_row in
 // flow/scalar_transport.cpp), which scalar_stage() takes for every row of a 3-D run (nz > 1)
 // whose top y and z faces are interior; the 2-D tests never reach it:
 //  - a 3-D settling column (periodic x and z, every column interior in x and z) through the full
@@ -262,7 +262,7 @@ struct PathDifference {
 // One random state on the simulation's grid and boundaries, then every combination of stage
 // weights, hindrance, erosion and implicit vertical diffusion: the fused scalar_stage against
 // a c0 + b (c + dt rhs) with rhs from scalar_rhs (the general path, which never calls
-// interior_rest). Returns the worst differences.
+// interior_row). Returns the worst differences.
 PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
   const Grid& g = s.grid;
   const Decomp& d = s.decomp;
@@ -400,16 +400,17 @@ y_hi = { type = "free_slip" }
 
 }  // namespace
 
-// The fused 3-D sweep (interior_rest) does, operation for operation, the arithmetic of the
+// The fused 3-D sweep (interior_row) does, operation for operation, the arithmetic of the
 // general path (scalar_transport.cpp says so): compared with a c0 + b (c + dt rhs), rhs from
 // scalar_rhs, on random states (c in [0, 0.3] with one cell in six exactly 0, random u, v, w of
 // both signs and not divergence-free, SGS diffusivity up to 4 kappa, Richardson-Zaki factors
 // from c plus a second solid class, random erosion), for the three SSP-RK3 stage weights
 // (a = 0, 3/4, 1/3), with and without hindrance, erosion and implicit vertical diffusion, on
 // two stretched 3-D grids with the bed below and a wall or free-slip top: (1) periodic x and z
-// (every row but the top one fused, the last plane's z faces periodic); (2) an inflow face at
-// x_lo, an outflow at x_hi and walls at z (the x boundary fluxes enter the fused rows; the last
-// plane takes the general path). Tolerance 1e-13 of max c for the stage values and relative for the
+// (every row but the top one fused, the last plane's z faces periodic; nx = 13, so each fused
+// row has three groups of four cells and a one-cell scalar tail); (2) an inflow face at x_lo, an
+// outflow at x_hi and walls at z (nx = 9: the x boundary fluxes enter the fused rows at the first
+// group and in the tail, which holds the last cell; the last plane takes the general path). Tolerance 1e-13 of max c for the stage values and relative for the
 // net-deposition maps and the boundary-flux sums: the same operations in the same order, up to
 // how the compiler contracts and vectorises the two loops (measured 1.9e-16 of max c, one ulp,
 // for the stage values, exactly 0 for the maps and fluxes, which both paths form in the same
@@ -421,7 +422,7 @@ y_hi = { type = "free_slip" }
 // (e.g. the lower y face's slope formed from the row below instead of kept from it, exact
 // otherwise) differs by 1e-3 of max c.
 TEST(Sweep3dFusedPath, MatchesTheGeneralPathOnRandomStates) {
-  const std::string periodic = settling_case("[0.03, 0.02, 0.024]", "[12, 10, 8]", "1.5", R"(x_lo = { type = "periodic" }
+  const std::string periodic = settling_case("[0.0325, 0.02, 0.024]", "[13, 10, 8]", "1.5", R"(x_lo = { type = "periodic" }
 x_hi = { type = "periodic" }
 z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
