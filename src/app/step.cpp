@@ -248,10 +248,15 @@ void advance(Simulation& sim, double dt) {
     // Each scalar is written straight to its stage value, nothing is copied: the first stage
     // writes c(1) into sim.c0 and swaps it in (c^n stays in sim.c0 for the later stages), which
     // update c in place (the sweep has read each row before it writes it, scalar_transport.hpp).
+    std::vector<ScalarSweepItem> items;
     for (size_t s = 0; s < ns; ++s) {
       Field* out = stage == 0 ? &sim.c0[s] : &st.c[s];
-      const ScalarSweepItem it{&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x};
-      const BoundaryFlux bf = scalar_stage(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, it, StageUpdate{a, b, dt});
+      items.push_back({&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x});
+    }
+    std::vector<BoundaryFlux> fluxes;
+    if (ns > 0) scalar_stages(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt}, fluxes);
+    for (size_t s = 0; s < ns; ++s) {
+      const BoundaryFlux& bf = fluxes[s];
       ScalarBudget& bud = st.budget[s];
       bud.inflow += kBudgetWeight[stage] * dt * bf.inflow;
       bud.outflow += kBudgetWeight[stage] * dt * bf.outflow;

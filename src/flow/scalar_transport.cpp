@@ -356,7 +356,30 @@ BoundaryFlux sweep(const Grid& g, const Extents& e, const Boundaries& b, const F
   return rows.fluxes();
 }
 
+// One stage of several scalars, interleaved plane by plane: plane k of every scalar before plane
+// k + 1 of any, so that the planes of u, v, w and alpha that one scalar's sweep has read are
+// still in cache for the next. Each scalar's own arithmetic and order are those of sweep().
+template <bool kThreeD>
+void sweep_all(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
+               const Field& al, const std::vector<ScalarSweepItem>& items, StageUpdate st, std::vector<BoundaryFlux>& out) {
+  std::vector<RowSweep<kThreeD, true>> rows;
+  rows.reserve(items.size());
+  for (const ScalarSweepItem& it : items) rows.emplace_back(g, e, b, u, v, w, al, it, st);
+  for (int k = 0; k < e.nz; ++k)
+    for (auto& r : rows)
+      for (int j = 0; j < e.ny; ++j) r.row(k, j);
+  out.resize(items.size());
+  for (std::size_t s = 0; s < items.size(); ++s) out[s] = rows[s].fluxes();
+}
+
 }  // namespace
+
+void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
+                   const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
+                   std::vector<BoundaryFlux>& fluxes) {
+  if (e.two_d) sweep_all<false>(g, e, b, u, v, w, alpha_sgs, items, stage, fluxes);
+  else sweep_all<true>(g, e, b, u, v, w, alpha_sgs, items, stage, fluxes);
+}
 
 void sgs_diffusivity(const Field& nu_t, double sc_t, Field& alpha) {
   if (alpha.a.size() != nu_t.a.size()) alpha = Field(nu_t.nx, nu_t.ny, nu_t.nz, nu_t.ng);

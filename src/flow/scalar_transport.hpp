@@ -28,8 +28,11 @@
 // written by the same sweep (scalar_stage), and
 // the SGS diffusivity alpha = nu_t / Sc_t is one field computed once per step (sgs_diffusivity),
 // so the face diffusivity is kappa + (alpha_0 + alpha_1)/2 for every Schmidt-number model.
-// (Sweeping all classes at once, to read u, v, w and alpha once, was measured slower: the
-// planes of eight classes no longer fit in the L2 cache.)
+// The step sweeps its classes together (scalar_stages): plane k of every class before plane
+// k + 1 of any, each class with its own sweep state, so that u, v, w and alpha come from memory
+// once per plane for all classes (4 and 8 classes: ~1 point of the step less per class). In
+// lockstep row by row, one loop for several classes, it was slower: too many streams for the
+// registers and the L1 cache.
 #include <cmath>
 #include <vector>
 
@@ -98,6 +101,12 @@ struct ScalarSweepItem {
 };
 BoundaryFlux scalar_stage(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v,
                           const Field& w, const Field& alpha_sgs, const ScalarSweepItem& item, StageUpdate stage);
+// The same stage for several scalars at once (their sweeps interleaved plane by plane, which
+// reads each plane of u, v, w and alpha_sgs from memory once for all of them); fluxes[s] as
+// scalar_stage returns for items[s]. The results are those of scalar_stage item by item, bit for bit.
+void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
+                   const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
+                   std::vector<BoundaryFlux>& fluxes);
 
 // Half the van Leer limited slope, psi(r) = (r + |r|)/(1 + |r|), written as a function of the
 // two one-sided differences: the step from the cell centre to its face value. (Exactly half of

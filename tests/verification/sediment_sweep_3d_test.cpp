@@ -256,6 +256,7 @@ struct PathDifference {
   double field = 0.0, net = 0.0, flux = 0.0;  // max relative differences
   double change = 0.0;                         // max |out - c| / max c: the update is not trivial
   double in_place = 0.0;                       // max |fused in place - fused into another field|
+  double interleaved = 0.0;                    // max |scalar_stages - scalar_stage one by one|
   BoundaryFlux bf;                             // the fused path's fluxes
 };
 
@@ -339,6 +340,30 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
           worst.in_place = std::max({worst.in_place, std::abs(bf_i.inflow - bf_f.inflow),
                                      std::abs(bf_i.outflow - bf_f.outflow), std::abs(bf_i.deposited - bf_f.deposited),
                                      std::abs(bf_i.eroded - bf_f.eroded)});
+          // Two scalars in one interleaved call (scalar_stages, as the step sweeps its classes):
+          // this one in place, and a second with other data (c and c0 swapped, no bed
+          // exchange) into another field, each against its own scalar_stage.
+          {
+            Field both_a = c, both_b(like.nx, like.ny, like.nz, like.ng), single_b = both_b;
+            std::vector<double> net_a(erosion.size(), -4.0);
+            BedExchange bed_a = bed;
+            bed_a.net_deposition = net_a.data();
+            const std::vector<ScalarSweepItem> items{{&p, 0, &both_a, &c_start, &both_a, bed_a, false},
+                                                     {&p, 0, &c_start, &c, &both_b, {}, false}};
+            std::vector<BoundaryFlux> fl;
+            scalar_stages(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, items, st, fl);
+            const ScalarSweepItem item_b{&p, 0, &c_start, &c, &single_b, {}, false};
+            const BoundaryFlux bf_b = scalar_stage(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, item_b, st);
+            double& w = worst.interleaved;
+            for (int k = 0; k < e.nz; ++k)
+              for (int j = 0; j < e.ny; ++j)
+                for (int i = 0; i < e.nx; ++i)
+                  w = std::max({w, std::abs(both_a(i, j, k) - out(i, j, k)), std::abs(both_b(i, j, k) - single_b(i, j, k))});
+            for (std::size_t q = 0; q < erosion.size(); ++q) w = std::max(w, std::abs(net_a[q] - net_fused[q]));
+            for (const auto& [x, y] : {std::pair{fl[0], bf_f}, std::pair{fl[1], bf_b}})
+              w = std::max({w, std::abs(x.inflow - y.inflow), std::abs(x.outflow - y.outflow),
+                            std::abs(x.deposited - y.deposited), std::abs(x.eroded - y.eroded)});
+          }
           bed.net_deposition = net_general.data();
           const BoundaryFlux bf_g = scalar_rhs(g, e, s.bnd, p, 0, s.st.u, s.st.v, s.st.w, alpha, c, rhs, bed);
           double diff = 0.0, change = 0.0;
@@ -420,7 +445,9 @@ y_hi = { type = "free_slip" }
 // swept in place (out = c, as the step's second and third stages), which must give the same
 // stage values, maps and fluxes bit for bit: a kernel that read a row it has already written
 // (e.g. the lower y face's slope formed from the row below instead of kept from it, exact
-// otherwise) differs by 1e-3 of max c.
+// otherwise) differs by 1e-3 of max c. And each case is swept once more together with a second
+// scalar of other data in one scalar_stages call (the two sweeps interleaved plane by plane, the
+// first in place), which must give each scalar's single-sweep results bit for bit.
 TEST(Sweep3dFusedPath, MatchesTheGeneralPathOnRandomStates) {
   const std::string periodic = settling_case("[0.0325, 0.02, 0.024]", "[13, 10, 8]", "1.5", R"(x_lo = { type = "periodic" }
 x_hi = { type = "periodic" }
@@ -435,10 +462,12 @@ z_hi = { type = "periodic" }
     for (std::uint64_t seed : {1u, 2u}) {
       const PathDifference w = compare_paths(*sim, seed, cases);
       std::printf("fused vs general path (%s, seed %d): stage values %.2e, net deposition %.2e, boundary fluxes "
-                  "%.2e, in place %.1e (max |dt rhs| / max c = %.2f; in %.3e out %.3e dep %.3e ero %.3e m3/s)\n",
-                  name, int(seed), w.field, w.net, w.flux, w.in_place, w.change, w.bf.inflow, w.bf.outflow, w.bf.deposited,
+                  "%.2e, in place %.1e, interleaved %.1e (max |dt rhs| / max c = %.2f; in %.3e out %.3e dep %.3e "
+                  "ero %.3e m3/s)\n",
+                  name, int(seed), w.field, w.net, w.flux, w.in_place, w.interleaved, w.change, w.bf.inflow, w.bf.outflow, w.bf.deposited,
                   w.bf.eroded);
       EXPECT_EQ(w.in_place, 0.0) << name;
+      EXPECT_EQ(w.interleaved, 0.0) << name;
       EXPECT_LT(w.field, 1e-13) << name;
       EXPECT_LT(w.net, 1e-13) << name;
       EXPECT_LT(w.flux, 1e-13) << name;
