@@ -6,7 +6,8 @@
 //        u^{n+1} = 1/3 u^n + 2/3 (u(2) + dt F(u(2)))
 //      each stage: (SGS viscosity and diffusivity, and the hindered-settling factors, first stage
 //      only) -> mixture density -> (bed shear velocity and erosion fluxes) -> momentum and scalar tendencies with
-//      deposition and erosion at the bed -> stage update of fields and deposit maps ->
+//      deposition and erosion at the bed (formed together, plane by plane, the scalars' stage
+//      values written by their sweep) -> stage update of the velocity and deposit maps ->
 //      (optional implicit vertical diffusion, backward Euler within the stage) -> projection.
 //      Each stage is a convex combination of forward-Euler steps with divergence-free
 //      velocities, which keeps the scalars bounded (see scalar_transport.hpp) and the projected
@@ -243,8 +244,6 @@ void advance(Simulation& sim, double dt) {
     }
     if (!sed.eroding.empty()) erosion_fluxes(sim, dt, stage == 0);
     clock.mark(Phase::Erosion);
-    momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw);
-    clock.mark(Phase::Momentum);
     // Each scalar is written straight to its stage value, nothing is copied: the first stage
     // writes c(1) into sim.c0 and swaps it in (c^n stays in sim.c0 for the later stages), which
     // update c in place (the sweep has read each row before it writes it, scalar_transport.hpp).
@@ -253,8 +252,19 @@ void advance(Simulation& sim, double dt) {
       Field* out = stage == 0 ? &sim.c0[s] : &st.c[s];
       items.push_back({&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x});
     }
-    std::vector<BoundaryFlux> fluxes;
-    if (ns > 0) scalar_stages(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt}, fluxes);
+    // Momentum and scalar tendencies, plane by plane: the momentum tendencies of plane k, then
+    // every scalar's stage value on plane k, while the planes of u, v, w (and the buoyancy)
+    // they share are in cache. A scalar written in place is the buoyancy field with one class:
+    // its plane k is overwritten only after the momentum tendencies of plane k have read it,
+    // and those of later planes do not read it.
+    StageSweeps sweeps(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt});
+    for (int k = 0; k < e.nz; ++k) {
+      momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw, k, k + 1);
+      clock.mark(Phase::Momentum);
+      sweeps.plane(k);
+      clock.mark(Phase::Scalars);
+    }
+    const std::vector<BoundaryFlux> fluxes = sweeps.fluxes();
     for (size_t s = 0; s < ns; ++s) {
       const BoundaryFlux& bf = fluxes[s];
       ScalarBudget& bud = st.budget[s];

@@ -1,5 +1,7 @@
 #include "flow/momentum.hpp"
 
+#include <stdexcept>
+
 namespace turbid {
 
 namespace {
@@ -15,7 +17,7 @@ namespace {
 template <bool TwoD, bool ConstNu, bool Buoy>
 void momentum_kernel(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
                      const Field& w, const Field& nt, const EdgeViscosity* ev, const Field* rho, double rho_ratio,
-                     Field& fu, Field& fv, Field& fw) {
+                     Field& fu, Field& fv, Field& fw, int k0, int k1) {
   const double idx = 1.0 / g.dx, idz = TwoD ? 0.0 : 1.0 / g.dz;
   const double nu = p.nu;
   const double vd = p.implicit_vertical_diffusion ? 0.0 : 1.0;  // explicit d/dy of the viscous terms
@@ -23,7 +25,7 @@ void momentum_kernel(const Grid& g, const Extents& e, const MomentumParams& p, c
   const double gx = p.gravity[0] * rho_ratio, gy = p.gravity[1] * rho_ratio;
   const double bfx = p.body_force[0], bfy = p.body_force[1], bfz = p.body_force[2];
 
-  for (int k = 0; k < e.nz; ++k)
+  for (int k = k0; k < k1; ++k)
     for (int j = 0; j < e.ny; ++j) {
       const double idyf = 1.0 / g.dyf[j];
       const double idyc_p = vd / g.dyc[j], idyc_m = vd / g.dyc[j - 1];
@@ -143,9 +145,9 @@ void momentum_kernel(const Grid& g, const Extents& e, const MomentumParams& p, c
 template <bool TwoD, bool ConstNu>
 void dispatch_buoyancy(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
                        const Field& w, const Field& nt, const EdgeViscosity* ev, const Field* rho, double ratio,
-                       Field& fu, Field& fv, Field& fw) {
-  if (rho) momentum_kernel<TwoD, ConstNu, true>(g, e, p, u, v, w, nt, ev, rho, ratio, fu, fv, fw);
-  else momentum_kernel<TwoD, ConstNu, false>(g, e, p, u, v, w, nt, ev, rho, ratio, fu, fv, fw);
+                       Field& fu, Field& fv, Field& fw, int k0, int k1) {
+  if (rho) momentum_kernel<TwoD, ConstNu, true>(g, e, p, u, v, w, nt, ev, rho, ratio, fu, fv, fw, k0, k1);
+  else momentum_kernel<TwoD, ConstNu, false>(g, e, p, u, v, w, nt, ev, rho, ratio, fu, fv, fw, k0, k1);
 }
 
 }  // namespace
@@ -172,22 +174,31 @@ void update_edge_viscosity(const Extents& e, double nu, const Field& nt, EdgeVis
 }
 
 void momentum_rhs(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
-                  const Field& w, const Field& nu_t, Buoyancy buoyancy, Field& fu, Field& fv, Field& fw) {
+                  const Field& w, const Field& nu_t, Buoyancy buoyancy, Field& fu, Field& fv, Field& fw, int k0,
+                  int k1) {
   const Field* rho = buoyancy.field;
   const double r = buoyancy.ratio;
   if (p.constant_viscosity) {
-    if (e.two_d) dispatch_buoyancy<true, true>(g, e, p, u, v, w, nu_t, nullptr, rho, r, fu, fv, fw);
-    else dispatch_buoyancy<false, true>(g, e, p, u, v, w, nu_t, nullptr, rho, r, fu, fv, fw);
+    if (e.two_d) dispatch_buoyancy<true, true>(g, e, p, u, v, w, nu_t, nullptr, rho, r, fu, fv, fw, k0, k1);
+    else dispatch_buoyancy<false, true>(g, e, p, u, v, w, nu_t, nullptr, rho, r, fu, fv, fw, k0, k1);
     return;
   }
-  EdgeViscosity local;
-  const EdgeViscosity* ev = p.edges;
-  if (!ev) {
+  if (!p.edges) throw std::logic_error("momentum_rhs over a range of planes needs the edge viscosities");
+  if (e.two_d) dispatch_buoyancy<true, false>(g, e, p, u, v, w, nu_t, p.edges, rho, r, fu, fv, fw, k0, k1);
+  else dispatch_buoyancy<false, false>(g, e, p, u, v, w, nu_t, p.edges, rho, r, fu, fv, fw, k0, k1);
+}
+
+void momentum_rhs(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
+                  const Field& w, const Field& nu_t, Buoyancy buoyancy, Field& fu, Field& fv, Field& fw) {
+  if (!p.constant_viscosity && !p.edges) {  // (formed here, for callers outside the time step)
+    EdgeViscosity local;
     update_edge_viscosity(e, p.nu, nu_t, local);
-    ev = &local;
+    MomentumParams q = p;
+    q.edges = &local;
+    momentum_rhs(g, e, q, u, v, w, nu_t, buoyancy, fu, fv, fw, 0, e.nz);
+    return;
   }
-  if (e.two_d) dispatch_buoyancy<true, false>(g, e, p, u, v, w, nu_t, ev, rho, r, fu, fv, fw);
-  else dispatch_buoyancy<false, false>(g, e, p, u, v, w, nu_t, ev, rho, r, fu, fv, fw);
+  momentum_rhs(g, e, p, u, v, w, nu_t, buoyancy, fu, fv, fw, 0, e.nz);
 }
 
 }  // namespace turbid

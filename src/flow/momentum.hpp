@@ -41,6 +41,13 @@ struct Buoyancy {
 
 // Overwrites fu, fv, fw with the tendencies at the updated unknowns (see Extents). Ghosts of u, v,
 // w, nu_t and of the buoyancy field must be valid; all fields share one layout.
+// Planes k0 <= k < k1 only (the tendencies at k read u, v, w and nu_t at k - 1..k + 1 and the
+// buoyancy at k alone): the step interleaves them with the scalar sweep, which may then
+// overwrite a buoyancy plane once its tendencies are formed. The edge viscosities must be given
+// (p.edges) unless the viscosity is constant.
+void momentum_rhs(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
+                  const Field& w, const Field& nu_t, Buoyancy buoyancy, Field& fu, Field& fv, Field& fw, int k0,
+                  int k1);
 void momentum_rhs(const Grid& g, const Extents& e, const MomentumParams& p, const Field& u, const Field& v,
                   const Field& w, const Field& nu_t, Buoyancy buoyancy, Field& fu, Field& fv, Field& fw);
 

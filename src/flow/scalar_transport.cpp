@@ -356,29 +356,50 @@ BoundaryFlux sweep(const Grid& g, const Extents& e, const Boundaries& b, const F
   return rows.fluxes();
 }
 
-// One stage of several scalars, interleaved plane by plane: plane k of every scalar before plane
-// k + 1 of any, so that the planes of u, v, w and alpha that one scalar's sweep has read are
-// still in cache for the next. Each scalar's own arithmetic and order are those of sweep().
-template <bool kThreeD>
-void sweep_all(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
-               const Field& al, const std::vector<ScalarSweepItem>& items, StageUpdate st, std::vector<BoundaryFlux>& out) {
-  std::vector<RowSweep<kThreeD, true>> rows;
-  rows.reserve(items.size());
-  for (const ScalarSweepItem& it : items) rows.emplace_back(g, e, b, u, v, w, al, it, st);
-  for (int k = 0; k < e.nz; ++k)
-    for (auto& r : rows)
-      for (int j = 0; j < e.ny; ++j) r.row(k, j);
-  out.resize(items.size());
-  for (std::size_t s = 0; s < items.size(); ++s) out[s] = rows[s].fluxes();
+}  // namespace
+
+// The sweep states of every scalar, in 3-D or 2-D (one of the two vectors is used).
+struct StageSweeps::Impl {
+  std::vector<RowSweep<true, true>> three_d;
+  std::vector<RowSweep<false, true>> two_d;
+  int ny = 0;
+};
+
+StageSweeps::StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v,
+                         const Field& w, const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items,
+                         StageUpdate stage)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->ny = e.ny;
+  auto& rows3 = impl_->three_d;
+  auto& rows2 = impl_->two_d;
+  (e.two_d ? rows2.reserve(items.size()) : rows3.reserve(items.size()));
+  for (const ScalarSweepItem& it : items)
+    if (e.two_d) rows2.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
+    else rows3.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
 }
 
-}  // namespace
+StageSweeps::~StageSweeps() = default;
+
+void StageSweeps::plane(int k) {
+  for (auto& r : impl_->three_d)
+    for (int j = 0; j < impl_->ny; ++j) r.row(k, j);
+  for (auto& r : impl_->two_d)
+    for (int j = 0; j < impl_->ny; ++j) r.row(k, j);
+}
+
+std::vector<BoundaryFlux> StageSweeps::fluxes() const {
+  std::vector<BoundaryFlux> out;
+  for (const auto& r : impl_->three_d) out.push_back(r.fluxes());
+  for (const auto& r : impl_->two_d) out.push_back(r.fluxes());
+  return out;
+}
 
 void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
                    const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
                    std::vector<BoundaryFlux>& fluxes) {
-  if (e.two_d) sweep_all<false>(g, e, b, u, v, w, alpha_sgs, items, stage, fluxes);
-  else sweep_all<true>(g, e, b, u, v, w, alpha_sgs, items, stage, fluxes);
+  StageSweeps sweeps(g, e, b, u, v, w, alpha_sgs, items, stage);
+  for (int k = 0; k < e.nz; ++k) sweeps.plane(k);
+  fluxes = sweeps.fluxes();
 }
 
 void sgs_diffusivity(const Field& nu_t, double sc_t, Field& alpha) {

@@ -34,6 +34,7 @@
 // lockstep row by row, one loop for several classes, it was slower: too many streams for the
 // registers and the L1 cache.
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "core/fast_pow.hpp"
@@ -101,9 +102,27 @@ struct ScalarSweepItem {
 };
 BoundaryFlux scalar_stage(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v,
                           const Field& w, const Field& alpha_sgs, const ScalarSweepItem& item, StageUpdate stage);
-// The same stage for several scalars at once (their sweeps interleaved plane by plane, which
-// reads each plane of u, v, w and alpha_sgs from memory once for all of them); fluxes[s] as
-// scalar_stage returns for items[s]. The results are those of scalar_stage item by item, bit for bit.
+// The same stage for several scalars at once, driven plane by plane: plane(k) sweeps plane k of
+// every scalar (call it for k = 0, 1, ..., nz - 1 in order), so that the planes of u, v, w and
+// alpha_sgs that one scalar reads are still in cache for the next, and the caller may do other
+// work on plane k in between (the step forms the momentum tendencies of plane k just before).
+// fluxes()[s] is what scalar_stage returns for items[s], once every plane is done; the results
+// are those of scalar_stage item by item, bit for bit. items must outlive the object.
+class StageSweeps {
+ public:
+  StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
+              const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage);
+  ~StageSweeps();
+  StageSweeps(const StageSweeps&) = delete;
+  StageSweeps& operator=(const StageSweeps&) = delete;
+  void plane(int k);
+  std::vector<BoundaryFlux> fluxes() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+// All planes of StageSweeps in one call.
 void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
                    const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
                    std::vector<BoundaryFlux>& fluxes);

@@ -18,6 +18,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "diagnostics/diagnostics.hpp"
@@ -502,4 +503,59 @@ TEST(SweepTwoD, MatchesTheGeneralPathAndRunsInPlace) {
     EXPECT_GT(w.bf.inflow, 0.0);
   }
   EXPECT_EQ(cases, 2 * 24);
+}
+
+// The step forms the momentum tendencies plane by plane, each plane just before the scalar
+// sweep of that plane, which with one class overwrites the buoyancy field in place
+// (app/step.cpp). That is exact only if the tendencies of plane k read the buoyancy of plane k
+// alone. Checked on a stretched 3-D grid with random u, v, w, nu_t and buoyancy, SGS viscosity on
+// and gravity with an x component: momentum_rhs over planes [k, k + 1), with every other plane of
+// the buoyancy field set to NaN, must give the tendencies of plane k of the full call bit for
+// bit, for every k. A kernel that read the buoyancy of plane k + 1 or k - 1 gives NaN there.
+TEST(MomentumPlanes, EachPlaneReadsItsOwnBuoyancyPlaneOnly) {
+  auto sim = make_sim(settling_case("[0.03, 0.02, 0.024]", "[10, 9, 6]", "1.5", R"(x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+)"));
+  const Extents& e = sim->ext;
+  ASSERT_FALSE(e.two_d);
+  Uniform rnd(7);
+  FlowState& st = sim->st;
+  Field rho = st.c[0];
+  for (Field* f : {&st.u, &st.v, &st.w, &st.nu_t, &rho})
+    for (double& x : f->a) x = rnd(-1e-3, 1e-3);
+  for (double& x : st.nu_t.a) x = std::abs(x) * 1e-3;
+  MomentumParams p = sim->momentum;
+  p.constant_viscosity = false;
+  p.gravity[0] = 0.1;
+  EdgeViscosity ev;
+  update_edge_viscosity(e, p.nu, st.nu_t, ev);
+  p.edges = &ev;
+  const Buoyancy b{&rho, 1.6};
+  Field fu = st.u, fv = st.v, fw = st.w;
+  momentum_rhs(sim->grid, e, p, st.u, st.v, st.w, st.nu_t, b, fu, fv, fw);
+  double worst = 0.0;
+  int compared = 0;
+  for (int k = 0; k < e.nz; ++k) {
+    Field only_k = rho;
+    for (int kk = -only_k.ng; kk < e.nz + only_k.ng; ++kk)
+      if (kk != k)
+        for (int j = -only_k.ng; j < e.ny + only_k.ng; ++j)
+          for (int i = -only_k.ng; i < e.nx + only_k.ng; ++i) only_k(i, j, kk) = std::nan("");
+    Field gu = fu, gv = fv, gw = fw;
+    for (Field* f : {&gu, &gv, &gw}) f->fill(-1.0);
+    momentum_rhs(sim->grid, e, p, st.u, st.v, st.w, st.nu_t, Buoyancy{&only_k, b.ratio}, gu, gv, gw, k, k + 1);
+    for (const auto& [full, plane, iend, jend] : {std::tuple{&fu, &gu, e.u_end, e.ny}, std::tuple{&fv, &gv, e.nx, e.v_end},
+                                                 std::tuple{&fw, &gw, e.nx, e.ny}})
+      for (int j = 0; j < jend; ++j)
+        for (int i = 0; i < iend; ++i) {
+          const double d = (*plane)(i, j, k) - (*full)(i, j, k);
+          worst = std::isnan(d) ? INFINITY : std::max(worst, std::abs(d));
+          ++compared;
+        }
+  }
+  std::printf("momentum by planes against the full call: max difference %.1e over %d values\n", worst, compared);
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_GT(compared, 3 * 10 * 8 * 6);
 }
