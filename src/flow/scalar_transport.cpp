@@ -370,12 +370,14 @@ StageSweeps::StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, c
                          StageUpdate stage)
     : impl_(std::make_unique<Impl>()) {
   impl_->ny = e.ny;
-  auto& rows3 = impl_->three_d;
-  auto& rows2 = impl_->two_d;
-  (e.two_d ? rows2.reserve(items.size()) : rows3.reserve(items.size()));
-  for (const ScalarSweepItem& it : items)
-    if (e.two_d) rows2.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
-    else rows3.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
+  // (reserved: each sweep state holds a reference to its item and is never moved)
+  if (e.two_d) {
+    impl_->two_d.reserve(items.size());
+    for (const ScalarSweepItem& it : items) impl_->two_d.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
+  } else {
+    impl_->three_d.reserve(items.size());
+    for (const ScalarSweepItem& it : items) impl_->three_d.emplace_back(g, e, b, u, v, w, alpha_sgs, it, stage);
+  }
 }
 
 StageSweeps::~StageSweeps() = default;
