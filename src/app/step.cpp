@@ -253,17 +253,25 @@ void advance(Simulation& sim, double dt) {
       items.push_back({&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x});
     }
     // Momentum and scalar tendencies, plane by plane: the momentum tendencies of plane k, then
-    // every scalar's stage value on plane k, while the planes of u, v, w (and the buoyancy)
-    // they share are in cache. A scalar written in place is the buoyancy field with one class:
-    // its plane k is overwritten only after the momentum tendencies of plane k have read it,
-    // and those of later planes do not read it.
+    // the stage value on plane k of every scalar of the first group (as many as share the
+    // caches, StageSweeps), while the planes of u, v, w (and the buoyancy) they share are in
+    // cache; then the other groups. A scalar written in place is the buoyancy field with one
+    // class: its plane k is overwritten only after the momentum tendencies of plane k have read
+    // it, and those of later planes do not read it.
     StageSweeps sweeps(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt});
-    for (int k = 0; k < e.nz; ++k) {
-      momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw, k, k + 1);
+    if (sweeps.group_count() == 0) {
+      momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw);
       clock.mark(Phase::Momentum);
-      sweeps.plane(k);
-      clock.mark(Phase::Scalars);
     }
+    for (int gr = 0; gr < sweeps.group_count(); ++gr)
+      for (int k = 0; k < e.nz; ++k) {
+        if (gr == 0) {
+          momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw, k, k + 1);
+          clock.mark(Phase::Momentum);
+        }
+        sweeps.plane(gr, k);
+        clock.mark(Phase::Scalars);
+      }
     const std::vector<BoundaryFlux> fluxes = sweeps.fluxes();
     for (size_t s = 0; s < ns; ++s) {
       const BoundaryFlux& bf = fluxes[s];

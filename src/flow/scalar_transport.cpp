@@ -362,14 +362,24 @@ BoundaryFlux sweep(const Grid& g, const Extents& e, const Boundaries& b, const F
 struct StageSweeps::Impl {
   std::vector<RowSweep<true, true>> three_d;
   std::vector<RowSweep<false, true>> two_d;
-  int ny = 0;
+  int ny = 0, group_size = 1, n = 0;
 };
 
 StageSweeps::StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v,
                          const Field& w, const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items,
-                         StageUpdate stage)
+                         StageUpdate stage, int group_size)
     : impl_(std::make_unique<Impl>()) {
   impl_->ny = e.ny;
+  impl_->n = int(items.size());
+  // A scalar's sweep of one plane touches about six planes' worth of arrays (c on the plane and
+  // the two ahead, c0, the rolling z slopes and fluxes); a group of scalars shares the planes of
+  // u, v, w and alpha only while all of theirs stay in cache. Measured (bench/RESULTS.md): eight
+  // classes together pay on 80 x 75 planes (2.3 MB per plane step) and lose on 1200 x 75 planes
+  // (35 MB), where one at a time is best.
+  constexpr double kGroupBudgetBytes = 4.0 * (1 << 20);
+  const double per_scalar = 6.0 * 8.0 * double(e.nx) * e.ny;
+  impl_->group_size = std::clamp(group_size > 0 ? group_size : int(kGroupBudgetBytes / per_scalar), 1,
+                                 std::max(1, impl_->n));
   // (reserved: each sweep state holds a reference to its item and is never moved)
   if (e.two_d) {
     impl_->two_d.reserve(items.size());
@@ -382,11 +392,16 @@ StageSweeps::StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, c
 
 StageSweeps::~StageSweeps() = default;
 
-void StageSweeps::plane(int k) {
-  for (auto& r : impl_->three_d)
-    for (int j = 0; j < impl_->ny; ++j) r.row(k, j);
-  for (auto& r : impl_->two_d)
-    for (int j = 0; j < impl_->ny; ++j) r.row(k, j);
+int StageSweeps::group_count() const { return (impl_->n + impl_->group_size - 1) / impl_->group_size; }
+
+void StageSweeps::plane(int group, int k) {
+  const int s0 = group * impl_->group_size, s1 = std::min(impl_->n, s0 + impl_->group_size);
+  for (int s = s0; s < s1; ++s) {
+    if (!impl_->three_d.empty())
+      for (int j = 0; j < impl_->ny; ++j) impl_->three_d[s].row(k, j);
+    else
+      for (int j = 0; j < impl_->ny; ++j) impl_->two_d[s].row(k, j);
+  }
 }
 
 std::vector<BoundaryFlux> StageSweeps::fluxes() const {
@@ -398,9 +413,10 @@ std::vector<BoundaryFlux> StageSweeps::fluxes() const {
 
 void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
                    const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
-                   std::vector<BoundaryFlux>& fluxes) {
-  StageSweeps sweeps(g, e, b, u, v, w, alpha_sgs, items, stage);
-  for (int k = 0; k < e.nz; ++k) sweeps.plane(k);
+                   std::vector<BoundaryFlux>& fluxes, int group_size) {
+  StageSweeps sweeps(g, e, b, u, v, w, alpha_sgs, items, stage, group_size);
+  for (int gr = 0; gr < sweeps.group_count(); ++gr)
+    for (int k = 0; k < e.nz; ++k) sweeps.plane(gr, k);
   fluxes = sweeps.fluxes();
 }
 

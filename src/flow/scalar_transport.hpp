@@ -102,20 +102,27 @@ struct ScalarSweepItem {
 };
 BoundaryFlux scalar_stage(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v,
                           const Field& w, const Field& alpha_sgs, const ScalarSweepItem& item, StageUpdate stage);
-// The same stage for several scalars at once, driven plane by plane: plane(k) sweeps plane k of
-// every scalar (call it for k = 0, 1, ..., nz - 1 in order), so that the planes of u, v, w and
-// alpha_sgs that one scalar reads are still in cache for the next, and the caller may do other
-// work on plane k in between (the step forms the momentum tendencies of plane k just before).
+// The same stage for several scalars at once, driven plane by plane: plane(g, k) sweeps plane k
+// of every scalar of group g, so that the planes of u, v, w and alpha_sgs that one scalar reads
+// are still in cache for the next, and the caller may do other work on plane k in between (the
+// step forms the momentum tendencies of plane k just before the first group's).
 // fluxes()[s] is what scalar_stage returns for items[s], once every plane is done; the results
 // are those of scalar_stage item by item, bit for bit. items must outlive the object.
 class StageSweeps {
  public:
+  // group_size > 0 overrides the cache budget (tests).
   StageSweeps(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
-              const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage);
+              const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
+              int group_size = 0);
   ~StageSweeps();
   StageSweeps(const StageSweeps&) = delete;
   StageSweeps& operator=(const StageSweeps&) = delete;
-  void plane(int k);
+  // The scalars are swept in groups (plane by plane within a group, group after group): as many
+  // as fit their planes in a cache budget of 4 MB (all eight classes on 80 x 75 planes, one at a
+  // time on 1200 x 75). group_count() groups; plane(g, k) sweeps plane k of group g (for each
+  // group, k = 0, 1, ..., nz - 1 in order).
+  int group_count() const;
+  void plane(int group, int k);
   std::vector<BoundaryFlux> fluxes() const;
 
  private:
@@ -125,7 +132,7 @@ class StageSweeps {
 // All planes of StageSweeps in one call.
 void scalar_stages(const Grid& g, const Extents& e, const Boundaries& b, const Field& u, const Field& v, const Field& w,
                    const Field& alpha_sgs, const std::vector<ScalarSweepItem>& items, StageUpdate stage,
-                   std::vector<BoundaryFlux>& fluxes);
+                   std::vector<BoundaryFlux>& fluxes, int group_size = 0);
 
 // Half the van Leer limited slope, psi(r) = (r + |r|)/(1 + |r|), written as a function of the
 // two one-sided differences: the step from the cell centre to its face value. (Exactly half of

@@ -344,7 +344,7 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
           // Two scalars in one interleaved call (scalar_stages, as the step sweeps its classes):
           // this one in place, and a second with other data (c and c0 swapped, no bed
           // exchange) into another field, each against its own scalar_stage.
-          {
+          for (int group : {2, 1}) {  // both in one group, then one group each
             Field both_a = c, both_b(like.nx, like.ny, like.nz, like.ng), single_b = both_b;
             std::vector<double> net_a(erosion.size(), -4.0);
             BedExchange bed_a = bed;
@@ -352,7 +352,7 @@ PathDifference compare_paths(Simulation& s, std::uint64_t seed, int& cases) {
             const std::vector<ScalarSweepItem> items{{&p, 0, &both_a, &c_start, &both_a, bed_a, false},
                                                      {&p, 0, &c_start, &c, &both_b, {}, false}};
             std::vector<BoundaryFlux> fl;
-            scalar_stages(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, items, st, fl);
+            scalar_stages(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, items, st, fl, group);
             const ScalarSweepItem item_b{&p, 0, &c_start, &c, &single_b, {}, false};
             const BoundaryFlux bf_b = scalar_stage(g, e, s.bnd, s.st.u, s.st.v, s.st.w, alpha, item_b, st);
             double& w = worst.interleaved;
@@ -448,7 +448,8 @@ y_hi = { type = "free_slip" }
 // (e.g. the lower y face's slope formed from the row below instead of kept from it, exact
 // otherwise) differs by 1e-3 of max c. And each case is swept once more together with a second
 // scalar of other data in one scalar_stages call (the two sweeps interleaved plane by plane, the
-// first in place), which must give each scalar's single-sweep results bit for bit.
+// first in place; then in two groups of one), which must give each scalar's single-sweep
+// results bit for bit.
 TEST(Sweep3dFusedPath, MatchesTheGeneralPathOnRandomStates) {
   const std::string periodic = settling_case("[0.0325, 0.02, 0.024]", "[13, 10, 8]", "1.5", R"(x_lo = { type = "periodic" }
 x_hi = { type = "periodic" }
