@@ -153,6 +153,57 @@ void erosion_fluxes(Simulation& sim, double dt, bool first_stage) {
                  sed.mixed_bed ? &sed.bed_mixture_factor[s] : nullptr);
 }
 
+// The momentum tendencies (sim.fu, fv, fw) and every scalar's stage value, with its boundary
+// fluxes added to its budget with the stage's weight.
+void momentum_and_scalar_stage(Simulation& sim, const Buoyancy& buoyancy, int stage, double dt, bool wrap_x,
+                               PhaseClock& clock) {
+  const Grid& g = sim.grid;
+  const Extents& e = sim.ext;
+  FlowState& st = sim.st;
+  SedimentModel& sed = sim.sediment;
+  const size_t ns = st.c.size();
+  const double a = kStageA[stage], b = kStageB[stage];
+  // Each scalar is written straight to its stage value, nothing is copied: the first stage
+  // writes c(1) into sim.c0 and swaps it in (c^n stays in sim.c0 for the later stages), which
+  // update c in place (the sweep has read each row before it writes it, scalar_transport.hpp).
+  std::vector<ScalarSweepItem> items;
+  for (size_t s = 0; s < ns; ++s) {
+    Field* out = stage == 0 ? &sim.c0[s] : &st.c[s];
+    items.push_back({&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x});
+  }
+  // Momentum and scalar tendencies, plane by plane: the momentum tendencies of plane k, then
+  // the stage value on plane k of every scalar of the first group (as many as share the
+  // caches, StageSweeps), while the planes of u, v, w (and the buoyancy) they share are in
+  // cache; then the other groups. A scalar written in place is the buoyancy field with one
+  // class: its plane k is overwritten only after the momentum tendencies of plane k have read
+  // it, and those of later planes do not read it.
+  StageSweeps sweeps(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt});
+  if (sweeps.group_count() == 0) {
+    momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw);
+    clock.mark(Phase::Momentum);
+  }
+  for (int gr = 0; gr < sweeps.group_count(); ++gr)
+    for (int k = 0; k < e.nz; ++k) {
+      if (gr == 0) {
+        momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw, k, k + 1);
+        clock.mark(Phase::Momentum);
+      }
+      sweeps.plane(gr, k);
+      clock.mark(Phase::Scalars);
+    }
+  const std::vector<BoundaryFlux> fluxes = sweeps.fluxes();
+  for (size_t s = 0; s < ns; ++s) {
+    const BoundaryFlux& bf = fluxes[s];
+    ScalarBudget& bud = st.budget[s];
+    bud.inflow += kBudgetWeight[stage] * dt * bf.inflow;
+    bud.outflow += kBudgetWeight[stage] * dt * bf.outflow;
+    bud.deposited += kBudgetWeight[stage] * dt * bf.deposited;
+    bud.eroded += kBudgetWeight[stage] * dt * bf.eroded;
+    if (stage == 0) std::swap(st.c[s], sim.c0[s]);
+  }
+  clock.mark(Phase::Scalars);
+}
+
 }  // namespace
 
 // (Declared, with its description, in app/simulation.hpp.)
@@ -244,45 +295,9 @@ void advance(Simulation& sim, double dt) {
     }
     if (!sed.eroding.empty()) erosion_fluxes(sim, dt, stage == 0);
     clock.mark(Phase::Erosion);
-    // Each scalar is written straight to its stage value, nothing is copied: the first stage
-    // writes c(1) into sim.c0 and swaps it in (c^n stays in sim.c0 for the later stages), which
-    // update c in place (the sweep has read each row before it writes it, scalar_transport.hpp).
-    std::vector<ScalarSweepItem> items;
-    for (size_t s = 0; s < ns; ++s) {
-      Field* out = stage == 0 ? &sim.c0[s] : &st.c[s];
-      items.push_back({&sim.scalars[s], int(s), &st.c[s], &sim.c0[s], out, bed_exchange(sed, int(s)), wrap_x});
-    }
-    // Momentum and scalar tendencies, plane by plane: the momentum tendencies of plane k, then
-    // the stage value on plane k of every scalar of the first group (as many as share the
-    // caches, StageSweeps), while the planes of u, v, w (and the buoyancy) they share are in
-    // cache; then the other groups. A scalar written in place is the buoyancy field with one
-    // class: its plane k is overwritten only after the momentum tendencies of plane k have read
-    // it, and those of later planes do not read it.
-    StageSweeps sweeps(g, e, sim.bnd, st.u, st.v, st.w, sed.alpha_sgs, items, StageUpdate{a, b, dt});
-    if (sweeps.group_count() == 0) {
-      momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw);
-      clock.mark(Phase::Momentum);
-    }
-    for (int gr = 0; gr < sweeps.group_count(); ++gr)
-      for (int k = 0; k < e.nz; ++k) {
-        if (gr == 0) {
-          momentum_rhs(g, e, sim.momentum, st.u, st.v, st.w, st.nu_t, buoyancy, sim.fu, sim.fv, sim.fw, k, k + 1);
-          clock.mark(Phase::Momentum);
-        }
-        sweeps.plane(gr, k);
-        clock.mark(Phase::Scalars);
-      }
-    const std::vector<BoundaryFlux> fluxes = sweeps.fluxes();
-    for (size_t s = 0; s < ns; ++s) {
-      const BoundaryFlux& bf = fluxes[s];
-      ScalarBudget& bud = st.budget[s];
-      bud.inflow += kBudgetWeight[stage] * dt * bf.inflow;
-      bud.outflow += kBudgetWeight[stage] * dt * bf.outflow;
-      bud.deposited += kBudgetWeight[stage] * dt * bf.deposited;
-      bud.eroded += kBudgetWeight[stage] * dt * bf.eroded;
-      if (stage == 0) std::swap(st.c[s], sim.c0[s]);
-    }
-    clock.mark(Phase::Scalars);
+    // Momentum tendencies and the scalars' stage values (deposition and erosion at the bed),
+    // formed together plane by plane.
+    momentum_and_scalar_stage(sim, buoyancy, stage, dt, wrap_x, clock);
     stage_update(st.u, sim.u0, sim.fu, a, b, dt, e.u_end, e.ny, e.nz);
     stage_update(st.v, sim.v0, sim.fv, a, b, dt, e.nx, e.v_end, e.nz);
     if (!e.two_d) stage_update(st.w, sim.w0, sim.fw, a, b, dt, e.nx, e.ny, e.w_end);

@@ -28,11 +28,12 @@
 // written by the same sweep (scalar_stage), and
 // the SGS diffusivity alpha = nu_t / Sc_t is one field computed once per step (sgs_diffusivity),
 // so the face diffusivity is kappa + (alpha_0 + alpha_1)/2 for every Schmidt-number model.
-// The step sweeps its classes together (scalar_stages): plane k of every class before plane
-// k + 1 of any, each class with its own sweep state, so that u, v, w and alpha come from memory
-// once per plane for all classes (4 and 8 classes: ~1 point of the step less per class). In
-// lockstep row by row, one loop for several classes, it was slower: too many streams for the
-// registers and the L1 cache.
+// The step sweeps its classes together (StageSweeps): plane k of every class of a group before
+// plane k + 1 of any, each class with its own sweep state, so that u, v, w and alpha come from
+// memory once per plane for the group (4 and 8 classes on 80 x 75 planes: ~1 point of the step
+// less per class); a group is as many classes as keep their planes in cache (on wide planes,
+// one). In lockstep row by row, one loop for several classes, it was slower: too many streams
+// for the registers and the L1 cache.
 #include <cmath>
 #include <memory>
 #include <vector>
