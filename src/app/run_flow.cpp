@@ -273,22 +273,29 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
   const int front_s = cfg.front_scalar.empty() ? -1 : cfg.scalar_index(cfg.front_scalar);
   const auto ref = scalar_reference(cfg);
-  std::vector<double> initial_inventory(cfg.scalars.size());
-  for (size_t s = 0; s < cfg.scalars.size(); ++s) initial_inventory[s] = scalar_inventory(sim, int(s));
-  // On restart the initial inventory is the one of the original start: recover it from the
-  // budget (suspended = initial + in - out - deposited + eroded). Returns in, out, deposited,
-  // eroded and the deposit inventory of the bed (which must equal deposited - eroded).
+  // Returns in, out, deposited, eroded and the deposit inventory of the bed (which must equal
+  // deposited - eroded) of scalar s, summed over the ranks.
   auto global_budget = [&](int s) {
     const ScalarBudget& b = sim.st.budget[s];
     return std::array<double, 5>{global_sum(sim.decomp, b.inflow), global_sum(sim.decomp, b.outflow),
                                  global_sum(sim.decomp, b.deposited), global_sum(sim.decomp, b.eroded),
                                  deposit_inventory(sim, s)};
   };
-  if (restarted)
+  // The budget's initial inventory is the one of the original start, which a checkpoint holds
+  // (format 04 on). One of an older format is recovered from the budget (suspended = initial + in
+  // - out - deposited + eroded), which folds the error accumulated so far into it: the budget's
+  // error then counts from the restart.
+  std::vector<double>& initial_inventory = prog.initial_inventory;
+  if (initial_inventory.empty()) {
+    if (restarted) log.info("the checkpoint predates format 04: the sediment budget's error counts from this restart\n");
     for (size_t s = 0; s < cfg.scalars.size(); ++s) {
-      const auto b = global_budget(int(s));
-      initial_inventory[s] -= b[0] - b[1] - b[2] + b[3];
+      initial_inventory.push_back(scalar_inventory(sim, int(s)));
+      if (restarted) {
+        const auto b = global_budget(int(s));
+        initial_inventory[s] -= b[0] - b[1] - b[2] + b[3];
+      }
     }
+  }
   double c_edge = 0.0;  // top of the current for the depth averages (sediment_diagnostics.hpp)
   for (double r : ref) c_edge += cfg.front_threshold * r;
   auto sample = [&](const std::string& tag) { write_sediment_sample(sim, dir, tag, c_edge); };

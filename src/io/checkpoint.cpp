@@ -17,8 +17,11 @@ namespace turbid {
 namespace {
 
 // 02: deposits, erosion; 03: the process grid px x pz (a field's slab on a rank depends on it,
-// and two grids can give slabs of one length: 2 x 1 and 1 x 2 on an nx = nz grid).
-constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
+// and two grids can give slabs of one length: 2 x 1 and 1 x 2 on an nx = nz grid); 04: each
+// scalar's initial inventory, appended (the sediment budget of a continued run then counts from
+// the original start, not from the restart).
+constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '4'};
+constexpr char kMagic03[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
 constexpr char kMagic02[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '2'};
 
 struct Writer {
@@ -129,6 +132,7 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
       w.put(t);
       w.put_str(name);
     }
+    w.put_vec(prog.initial_inventory);
     w.f.flush();
     if (!w.f) throw std::runtime_error("cannot write checkpoint " + rank_file(tmp, d.rank));
   }
@@ -156,7 +160,8 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   char magic[8];
   r.f.read(magic, sizeof magic);
   const bool v02 = r.f && std::equal(magic, magic + 8, kMagic02);
-  if (!r.f || !(v02 || std::equal(magic, magic + 8, kMagic)))
+  const bool v03 = r.f && std::equal(magic, magic + 8, kMagic03);
+  if (!r.f || !(v02 || v03 || std::equal(magic, magic + 8, kMagic)))
     throw std::runtime_error(r.path + " is not a turbid checkpoint");
   const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>(), nz = r.get<std::int32_t>();
   const int size = r.get<std::int32_t>(), rank = r.get<std::int32_t>();
@@ -215,6 +220,12 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   for (std::uint64_t q = 0; q < nsnap; ++q) {
     const double t = r.get<double>();
     prog.snapshot_files.emplace_back(t, r.get_str());
+  }
+  prog.initial_inventory.clear();
+  if (!v02 && !v03) {
+    prog.initial_inventory = r.get_vec();
+    if (prog.initial_inventory.size() != sim.st.c.size())
+      throw std::runtime_error("checkpoint initial inventories do not match the scalars");
   }
 }
 

@@ -19,6 +19,9 @@ struct RunProgress {
   int samples_done = 0;  // entries of diagnostics.sample_times written
   std::vector<double> front_t, front_x;
   std::vector<std::pair<double, std::string>> snapshot_files;
+  // Each scalar's volume in the domain when the run first started (global, the same on every
+  // rank): the budget's "initial". Format 04 on; empty after reading an older checkpoint.
+  std::vector<double> initial_inventory;
 };
 
 void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std::string& run_dir);
