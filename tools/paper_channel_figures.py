@@ -207,7 +207,9 @@ def main(study):
     # Fig. 7: deposit maps
     settl = [r for r in runs if r != "none"]
     if settl:
-        fig, axes = plt.subplots(len(settl), 2, figsize=(11, 0.9 * len(settl) + 1.2), sharex=True, squeeze=False)
+        height = 0.9 * len(settl) + 1.8  # inches: rows of 0.9, room for the titles and x labels
+        fig, axes = plt.subplots(len(settl), 2, figsize=(11, height), sharex=True, squeeze=False)
+        fig.subplots_adjust(top=1.0 - 0.8 / height, bottom=0.6 / height)
         vmax = 0.0
         maps = {}
         for r in settl:
@@ -235,8 +237,9 @@ def main(study):
                 ax.set_yticks([]); ax.text(0.01, 0.6, LABEL[r], transform=ax.transAxes, fontsize=7)
         axes[0][0].set_title("deposit at t = 40 s"); axes[0][1].set_title("deposit at t = %g s" % t_end)
         axes[-1][0].set_xlabel("x [m]"); axes[-1][1].set_xlabel("x [m]")
-        fig.colorbar(im, ax=axes, label="kg/m2 (log scale; below 1e-4 of the maximum: lightest)", shrink=0.6)
-        fig.suptitle("Bed deposit (Fig. 7), plan view, z across")
+        fig.colorbar(im, ax=axes, label="kg/m2 (log scale;\nbelow 1e-4 of the maximum: lightest)",
+                     shrink=0.6 if len(settl) > 3 else 0.9)
+        fig.suptitle("Bed deposit (Fig. 7), plan view, z across", y=1.0 - 0.2 / height)
         fig.savefig(os.path.join(study, "fig7_deposits.png"), dpi=130); plt.close(fig)
 
     # Fig. 3: dimensionless profiles (12 um if present)
