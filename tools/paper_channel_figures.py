@@ -166,6 +166,10 @@ def main(study):
     cin = inlet_c(os.path.join(study, runs[0]))
     t_end = max(summ[r]["time"] for r in runs)
 
+    def end_label(r):
+        """The run's label, with its end time where it ended before the others (an end-time panel)."""
+        return LABEL[r] + ("" if summ[r]["time"] > t_end - 0.5 else " (t = %.4g s)" % summ[r]["time"])
+
     # Fig. 4: head position
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for r in runs:
@@ -175,21 +179,24 @@ def main(study):
     ax.legend(fontsize=8); ax.grid(alpha=0.3)
     fig.tight_layout(); fig.savefig(os.path.join(study, "fig4_front.png"), dpi=130); plt.close(fig)
 
-    # Fig. 5: side views at 20 s
-    fig, axes = plt.subplots(len(runs), 1, figsize=(9, 1.1 * len(runs) + 0.6), sharex=True)
-    axes = axes if len(runs) > 1 else [axes]
-    for ax, r in zip(axes, runs):
-        p = sample(os.path.join(study, r), "side", tag_of(20.0)) or sample(os.path.join(study, r), "side", "final")
-        x, y, c = read_grid_csv(p)
-        im = ax.pcolormesh(x, y, [[v / cin for v in row] for row in c], vmin=0, vmax=1, cmap="viridis",
-                           shading="nearest")
-        ax.set_ylim(0, 0.12); ax.set_ylabel("y [m]", fontsize=7)
-        ax.text(0.01, 0.75, LABEL[r], transform=ax.transAxes, color="w", fontsize=8)
-    axes[-1].set_xlabel("x [m]")
-    fig.subplots_adjust(bottom=0.12 if len(runs) < 4 else 0.06, top=0.92)
-    fig.colorbar(im, ax=axes, label="c / c_in", shrink=0.6)
-    fig.suptitle("Side views at t = 20 s (Fig. 5), span averaged")
-    fig.savefig(os.path.join(study, "fig5_side_views.png"), dpi=130); plt.close(fig)
+    # Fig. 5: side views at 20 s (or at the end of a run stopped before)
+    side = {r: sample(os.path.join(study, r), "side", tag_of(20.0)) or sample(os.path.join(study, r), "side", "final")
+            for r in runs}
+    shown = [r for r in runs if side[r]]
+    if shown:
+        fig, axes = plt.subplots(len(shown), 1, figsize=(9, 1.1 * len(shown) + 0.6), sharex=True, squeeze=False)
+        axes = [a[0] for a in axes]
+        for ax, r in zip(axes, shown):
+            x, y, c = read_grid_csv(side[r])
+            im = ax.pcolormesh(x, y, [[v / cin for v in row] for row in c], vmin=0, vmax=1, cmap="viridis",
+                               shading="nearest")
+            ax.set_ylim(0, 0.12); ax.set_ylabel("y [m]", fontsize=7)
+            ax.text(0.01, 0.75, LABEL[r], transform=ax.transAxes, color="w", fontsize=8)
+        axes[-1].set_xlabel("x [m]")
+        fig.subplots_adjust(bottom=0.12 if len(shown) < 4 else 0.06, top=0.92)
+        fig.colorbar(im, ax=axes, label="c / c_in", shrink=0.6)
+        fig.suptitle("Side views at t = 20 s (Fig. 5), span averaged")
+        fig.savefig(os.path.join(study, "fig5_side_views.png"), dpi=130); plt.close(fig)
 
     # Fig. 6: suspended load
     q0 = U0 * H_IN * cin
@@ -199,9 +206,12 @@ def main(study):
             p = sample(os.path.join(study, r), "channel", tag)
             if p:
                 d = read_csv(p)
-                ax.plot(d["x"], [v / q0 for v in d["qs_total"]], label=LABEL[r])
+                ax.plot(d["x"], [v / q0 for v in d["qs_total"]], label=end_label(r) if tag == "final" else LABEL[r])
         ax.set_xlabel("x [m]"); ax.set_title("Q_s(x) (eq. 9), " + title); ax.grid(alpha=0.3)
-    axes[0].set_ylabel("Q_s / (u0 h c_in)"); axes[1].legend(fontsize=8)
+    axes[0].set_ylabel("Q_s / (u0 h c_in)"); 
+    for ax in axes:
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     fig.tight_layout(); fig.savefig(os.path.join(study, "fig6_suspended_load.png"), dpi=130); plt.close(fig)
 
     # Fig. 7: deposit maps
@@ -234,7 +244,8 @@ def main(study):
                     norm = matplotlib.colors.LogNorm(vmin=top * 1e-4, vmax=top)
                     floor = [[max(v, top * 1e-4) for v in row_] for row_ in grid]
                     im = ax.pcolormesh(xs, zs, floor, norm=norm, cmap="copper_r", shading="nearest")
-                ax.set_yticks([]); ax.text(0.01, 0.6, LABEL[r], transform=ax.transAxes, fontsize=7)
+                ax.set_yticks([])
+                ax.text(0.01, 0.6, end_label(r) if col else LABEL[r], transform=ax.transAxes, fontsize=7)
         axes[0][0].set_title("deposit at t = 40 s"); axes[0][1].set_title("deposit at t = %g s" % t_end)
         axes[-1][0].set_xlabel("x [m]"); axes[-1][1].set_xlabel("x [m]")
         fig.colorbar(im, ax=axes, label="kg/m2 (log scale;\nbelow 1e-4 of the maximum: lightest)",

@@ -8,6 +8,11 @@
 # paper: the paper's 1211 x 75 x 31 mesh, one run at a time on all cores (days on a laptop).
 # Environment: TURBID (executable, default build/turbid), JOBS (runs at a time), NP (ranks per
 # run), MPIEXEC (default mpiexec).
+#
+# The study can be stopped and taken up again: Ctrl-C (or SIGTERM to the runs) makes every
+# running run write its checkpoint and stop. The same command then skips the runs that have
+# finished, continues those with a checkpoint (--restart: the same options must be given again)
+# and starts the others. Remove a run's folder to run it afresh.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
@@ -24,13 +29,35 @@ case $RES in
   *) echo "usage: $0 [coarse|paper] [OUTPUT_DIR]" >&2; exit 2 ;;
 esac
 mkdir -p "$OUT"
+run_status() {  # the status a run's summary.json records ("" without one)
+  [ -f "$1/summary.json" ] && /usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1])).get('status', ''))" \
+    "$1/summary.json" || true
+}
 run_one() {
   local name=$1; shift
-  local cmd=("$TURBID" run "$HERE/case.toml" --output "$OUT/$name" --overwrite -q "${GRID[@]}" "$@" "${EXTRA[@]}")
+  local dir=$OUT/$name status resume=() verb=start
+  status=$(run_status "$dir")
+  case $status in
+    finished) echo "skip  $name (finished; remove $dir to run it again)"; return 0 ;;
+    blow-up) echo "FAILED $name earlier (blow-up, see $OUT/$name.log); remove $dir to run it again"; return 1 ;;
+  esac
+  if [ -f "$dir/checkpoint/rank_0000.bin" ] || [ -f "$dir/checkpoint.old/rank_0000.bin" ]; then
+    resume=(--restart "$dir/checkpoint"); verb=resume
+  fi
+  local cmd=("$TURBID" run "$HERE/case.toml" --output "$dir" --overwrite -q "${GRID[@]}" "$@" "${EXTRA[@]}" "${resume[@]}")
   [ "$NP" -gt 1 ] && cmd=($MPIEXEC -n "$NP" "${cmd[@]}")
-  echo "start $name"
-  "${cmd[@]}" > "$OUT/$name.log" 2>&1 && echo "done  $name" || { echo "FAILED $name (see $OUT/$name.log)"; return 1; }
+  echo "$verb $name"
+  [ $verb = start ] && : > "$OUT/$name.log"
+  "${cmd[@]}" >> "$OUT/$name.log" 2>&1 || true
+  status=$(run_status "$dir")
+  case $status in
+    finished) echo "done  $name" ;;
+    interrupted) echo "stopped $name at its checkpoint (the same command continues it)"; return 1 ;;
+    *) echo "FAILED $name (see $OUT/$name.log)"; return 1 ;;
+  esac
 }
+# Ctrl-C reaches every run, which writes its checkpoint and stops: wait for them.
+trap 'echo "interrupted: the runs write their checkpoints; the same command continues the study" >&2; wait; exit 130' INT
 START=$(date +%s)
 RUNS=("none:0" "d005:5e-6" "d012:12e-6" "d020:20e-6" "d030:30e-6" "d040:40e-6" "d050:50e-6" "d100:100e-6")
 status=0
@@ -43,5 +70,6 @@ for entry in "${RUNS[@]}"; do
 done
 while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || status=1; done
 echo "eight runs in $(( $(date +%s) - START )) s -> $OUT"
+[ $status = 0 ] || echo "not every run finished: the figures show those that did and how far the others got" >&2
 /usr/bin/python3 "$ROOT/tools/paper_channel_figures.py" "$OUT" || status=1
 exit $status
