@@ -168,7 +168,7 @@ def main(study):
 
     def end_label(r):
         """The run's label, with its end time where it ended before the others (an end-time panel)."""
-        return LABEL[r] + ("" if summ[r]["time"] > t_end - 0.5 else " (t = %.4g s)" % summ[r]["time"])
+        return LABEL[r] + ("" if summ[r]["time"] > t_end - 1.0 else " (t = %.4g s)" % summ[r]["time"])
 
     # Fig. 4: head position
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
@@ -245,7 +245,10 @@ def main(study):
                     floor = [[max(v, top * 1e-4) for v in row_] for row_ in grid]
                     im = ax.pcolormesh(xs, zs, floor, norm=norm, cmap="copper_r", shading="nearest")
                 ax.set_yticks([])
-                ax.text(0.01, 0.6, end_label(r) if col else LABEL[r], transform=ax.transAxes, fontsize=7)
+                label = end_label(r) if col else LABEL[r]
+                if (r, col) not in maps:
+                    label = LABEL[r] + ": no sample (the run stopped at %.4g s)" % summ[r]["time"]
+                ax.text(0.01, 0.6, label, transform=ax.transAxes, fontsize=7)
         axes[0][0].set_title("deposit at t = 40 s"); axes[0][1].set_title("deposit at t = %g s" % t_end)
         axes[-1][0].set_xlabel("x [m]"); axes[-1][1].set_xlabel("x [m]")
         fig.colorbar(im, ax=axes, label="kg/m2 (log scale;\nbelow 1e-4 of the maximum: lightest)",

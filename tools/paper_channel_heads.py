@@ -4,13 +4,14 @@ run folder in STUDY_DIR (none, d005, ..., d100; those that exist) the head speed
 line through the head positions over 2-20 s and 20-50 s), the head at 20 / 30 / 40 / 50 s and how
 far it is behind the reference run's head then (per cent of the reference's), when the head first
 reaches x = 4 m and the outlet, and the shares of what entered by then that lie on the bed and
-have left through the outlet at a common time T (the earliest end of the runs), with each run's
-end time and sediment budget error at its end.
+have left through the outlet at a common time T, with each run's end time and sediment budget
+error at its end.
 
 A run that stops earlier than a time shows "-" there. The reference is the particle-free run
-("none") unless named.
+("none") unless named. T is --at T, else the earliest end of the runs; a run that ends before
+T gives its shares at its end, and says when.
 
-usage: paper_channel_heads.py STUDY_DIR [REFERENCE_RUN]
+usage: paper_channel_heads.py STUDY_DIR [REFERENCE_RUN] [--at T]
 """
 import json
 import math
@@ -28,10 +29,11 @@ def fmt(v, spec):
     return spec % v if math.isfinite(v) else "-"
 
 
-def heads(run_dir, t_share):
+def heads(run_dir, t_at):
     ts = read_csv(os.path.join(run_dir, "timeseries.csv"))
     summary = json.load(open(os.path.join(run_dir, "summary.json")))
     t, x = ts["time"], ts["front_position"]
+    t_share = min(t_at, t[-1])
     return {
         "end": summary["time"], "budget": summary["sediment_budget_relative_error"],
         "speed": [speed(t, x, 2.0, 20.0), speed(t, x, 20.0, 50.0) if t[-1] >= 50.0 else float("nan")],
@@ -39,14 +41,16 @@ def heads(run_dir, t_share):
         "reach": [first_time(t, x, 4.0), first_time(t, x, OUTLET - 1e-9)],
         "bed": value_at(t, ts["bed_sed"], t_share) / value_at(t, ts["inflow_sed"], t_share),
         "out": value_at(t, ts["outflow_sed"], t_share) / value_at(t, ts["inflow_sed"], t_share),
+        "share_time": t_share,
     }
 
 
-def table(study, ref):
+def table(study, ref, t_share=None):
     runs = [r for r in RUNS if os.path.exists(os.path.join(study, r, "summary.json"))]
     if ref not in runs:
         sys.exit("no finished reference run %s in %s" % (ref, study))
-    t_share = min(json.load(open(os.path.join(study, r, "summary.json")))["time"] for r in runs)
+    if t_share is None:
+        t_share = min(json.load(open(os.path.join(study, r, "summary.json")))["time"] for r in runs)
     h = {r: heads(os.path.join(study, r), t_share) for r in runs}
     lines = ["| run | to t [s] | head speed 2-20 / 20-50 s [m/s] | head at 20 / 30 / 40 / 50 s [m] | "
              "behind %s at 20 / 30 / 40 / 50 s | x = 4 m / outlet at [s] | on the bed / out at %g s | "
@@ -55,16 +59,24 @@ def table(study, ref):
     for r in runs:
         d = h[r]
         behind = [100.0 * (1.0 - a / b) for a, b in zip(d["head"], h[ref]["head"])]
-        lines.append("| %s | %.1f | %s / %s | %s | %s | %s / %s | %.1f / %.1f %% | %.1e |" % (
+        lines.append("| %s | %.1f | %s / %s | %s | %s | %s / %s | %.1f / %.1f %%%s | %.1e |" % (
             LABEL[r], d["end"], fmt(d["speed"][0], "%.4f"), fmt(d["speed"][1], "%.4f"),
             " / ".join(fmt(v, "%.3f") for v in d["head"]),
             "-" if r == ref else " / ".join(fmt(v, "%.1f %%") for v in behind),
             fmt(d["reach"][0], "%.1f"), fmt(d["reach"][1], "%.1f"), 100.0 * d["bed"], 100.0 * d["out"],
-            d["budget"]))
+            "" if d["share_time"] > t_share - 1e-6 else " (at %.1f s)" % d["share_time"], d["budget"]))
     return "\n".join(lines)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
+    args = sys.argv[1:]
+    at = None
+    if "--at" in args:
+        i = args.index("--at")
+        if i + 1 >= len(args):
+            sys.exit(__doc__)
+        at = float(args[i + 1])
+        del args[i:i + 2]
+    if len(args) not in (1, 2):
         sys.exit(__doc__)
-    print(table(sys.argv[1], sys.argv[2] if len(sys.argv) == 3 else "none"))
+    print(table(args[0], args[1] if len(args) == 2 else "none", at))
