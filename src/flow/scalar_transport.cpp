@@ -449,16 +449,16 @@ std::pair<int, int> StageSweeps::band_rows(int pass) const {
 }
 
 void StageSweeps::plane(int pass, int k) {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
   const int t = pass / m.groups, gr = pass % m.groups;
   const int s0 = gr * m.group_size, s1 = std::min(m.n, s0 + m.group_size);
   const auto [j0, j1] = band_rows(pass);
   for (int s = s0; s < s1; ++s) {
     const std::size_t q = std::size_t(s) * m.bands + t;
-    if (!impl_->three_d.empty())
-      for (int j = j0; j < j1; ++j) impl_->three_d[q].row(k, j);
+    if (!m.three_d.empty())
+      for (int j = j0; j < j1; ++j) m.three_d[q].row(k, j);
     else
-      for (int j = j0; j < j1; ++j) impl_->two_d[q].row(k, j);
+      for (int j = j0; j < j1; ++j) m.two_d[q].row(k, j);
   }
 }
 

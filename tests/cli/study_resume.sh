@@ -59,7 +59,7 @@ study 0 third.out bash "$STUDY" coarse study "${OPTS[@]}"
   --output straight || fail "straight run"
 cmp -s straight/timeseries.csv study/none/timeseries.csv && pass "the continued run's time series is the straight one's" \
   || fail "the continued run's time series differs from the straight run's"
-budget() { /usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['scalar_budget'])" "$1"; }
+budget() { json "$1" scalar_budget; }
 [ "$(budget straight/summary.json)" = "$(budget study/none/summary.json)" ] \
   && pass "and so is its sediment budget" || fail "budgets differ: $(budget straight/summary.json) / $(budget study/none/summary.json)"
 finish
