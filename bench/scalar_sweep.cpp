@@ -19,7 +19,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 #include "core/config_reader.hpp"
 #include "core/fp_mode.hpp"
 #include "core/timer.hpp"

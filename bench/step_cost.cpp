@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 #include "core/config_reader.hpp"
 #include "core/fp_mode.hpp"
 #include "core/timer.hpp"

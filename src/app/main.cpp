@@ -16,6 +16,7 @@
 
 #include "app/run_flow.hpp"
 #include "core/config.hpp"
+#include "coupling/particles_setup.hpp"
 #include "core/config_reader.hpp"
 #include "core/fp_mode.hpp"
 #include "io/run_dir.hpp"
@@ -41,6 +42,12 @@ toml::table load(const turbid::RunOptions& opt) {
 
 [[maybe_unused]] bool dem_only(const toml::table& doc) {
 #ifdef TURBID_HAS_DEM
+  // A flow case names its particles [particles]; [dem] beside flow sections is a mix-up.
+  for (const char* flow_key : {"grid", "domain", "fluid", "boundary"})
+    if (doc.contains("dem") && doc.contains(flow_key))
+      throw turbid::ConfigError(std::string("unknown key 'dem': a flow case (it has [") + flow_key +
+                                "]) takes its particles in a [particles] section (docs/case-format.md); [dem] is "
+                                "the table of a particle-only case");
   return turbid::is_dem_case(doc);
 #else
   (void)doc;
@@ -55,7 +62,10 @@ int check(const turbid::RunOptions& opt, int rank) {
     turbid::resolve_dem_case(doc);
   else
 #endif
-    turbid::parse_config(doc);
+  {
+    const turbid::Config c = turbid::parse_config(doc);
+    if (c.particles) turbid::read_flow_particles(doc, c);
+  }
   if (rank == 0) std::cout << "# " << opt.case_path << ": valid\n" << turbid::to_toml_string(doc);
   return 0;
 }

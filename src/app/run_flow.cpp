@@ -12,13 +12,15 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 #include "core/config.hpp"
 #include "core/config_reader.hpp"
 #include "core/timer.hpp"
+#include "coupling/particles_setup.hpp"
 #include "diagnostics/diagnostics.hpp"
 #include "diagnostics/sediment_diagnostics.hpp"
 #include "flow/outflow.hpp"
@@ -26,6 +28,7 @@
 #include "io/timeseries.hpp"
 #include "io/vtk.hpp"
 #include "parallel/decomp.hpp"
+#include "particles/dem_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -129,10 +132,16 @@ std::string sample_tag(double t) {
 // The process grid make_decomp will build for this grid and rank count (its own rules,
 // resolve_process_grid), checked before the run folder is touched, so that a layout that cannot
 // work is an input error that names the key.
-void check_process_grid(const Config& c, int size) {
+void check_process_grid(const Config& c, int size, const FlowParticles* particles) {
   int px = c.px, pz = c.pz;
   const std::string why = resolve_process_grid(make_grid(c), size, px, pz);
-  if (why.empty()) return;
+  if (why.empty()) {
+    const std::string halo = particles ? check_particle_halo(*particles, make_grid(c), c, px, pz) : "";
+    if (!halo.empty())
+      throw ConfigError("key 'grid.ranks': the process grid " + std::to_string(px) + " x " + std::to_string(pz) +
+                        " on " + std::to_string(size) + " rank(s): " + halo);
+    return;
+  }
   if (c.px > 0 || c.pz > 0)
     throw ConfigError("key 'grid.ranks': grid.ranks = [" + std::to_string(c.px) + ", " + std::to_string(c.pz) + "] asks for " +
                       why);
@@ -184,7 +193,9 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   // a restart the checkpoint, which is read before its run folder is touched (a restart that
   // does not fit must leave that run's config.resolved.toml as it was).
   Config cfg = parse_config(doc);
-  check_process_grid(cfg, size_of(comm));
+  std::optional<FlowParticles> particle_case;
+  if (cfg.particles) particle_case = read_flow_particles(doc, cfg);
+  check_process_grid(cfg, size_of(comm), particle_case ? &*particle_case : nullptr);
   const bool restarted = !opt.restart.empty();
   RunOptions out_opt = opt;
   if (restarted) {
@@ -215,6 +226,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   auto sim_ptr = make_simulation(cfg, comm, log);
   if (!plan_cache.empty()) save_fft_plan_cache(plan_cache);
   Simulation& sim = *sim_ptr;
+  if (particle_case) sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
+  DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
   RunProgress prog;
   if (restarted) {
     // Every rank reads its file; a checkpoint that does not fit (grid, ranks, process grid,
@@ -257,6 +270,13 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
                s.settling_law.c_str(), s.settling_velocity,
                s.hindered ? (" hindered (n = " + std::to_string(s.hindered_exponent) + ")").c_str() : "",
                s.excess_density_ratio, s.erosion ? ", erosion (Garcia-Parker)" : "");
+  if (dem) {
+    const DemCase& pc = particle_case->dem;
+    log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, DEM step %.3g s (recommended "
+             "<= %.3g s), coupling \"%s\" (gravity, contacts and walls; no fluid forces)\n",
+             pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, pc.settings.dt,
+             pc.dt_recommended, particle_case->coupling.c_str());
+  }
   const double div0 = sim.max_initial_scalar_divergence;
   log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");
   if (!(div0 < 1e-10)) {
@@ -270,6 +290,10 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   std::vector<std::string> cols{"time", "step", "dt", "front_position", "kinetic_energy"};
   for (const ScalarConfig& s : cfg.scalars)
     for (const char* q : {"suspended_", "inflow_", "outflow_", "deposited_", "eroded_", "bed_"}) cols.push_back(q + s.name);
+  if (dem)
+    for (const char* q : {"particles", "particle_kinetic_energy", "particle_contacts", "particles_removed",
+                          "particle_mass_removed"})
+      cols.push_back(q);
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
   const int front_s = cfg.front_scalar.empty() ? -1 : cfg.scalar_index(cfg.front_scalar);
   const auto ref = scalar_reference(cfg);
@@ -301,7 +325,11 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   auto sample = [&](const std::string& tag) { write_sediment_sample(sim, dir, tag, c_edge); };
 
   double front = cfg.front_origin;
+  // Time of the last row written (the final row is not written twice at one time); a front case
+  // keeps its rows' times across a restart.
+  double last_row_time = prog.front_t.empty() ? -1.0 : prog.front_t.back();
   auto diagnostics_row = [&]() {
+    last_row_time = sim.st.time;
     if (front_s >= 0) {
       front = front_position(depth_averaged_profile(sim, front_s), g.dx, cfg.front_threshold * ref[front_s],
                              cfg.front_origin);
@@ -314,20 +342,36 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
       row.push_back(scalar_inventory(sim, int(s)));
       row.insert(row.end(), b.begin(), b.end());
     }
+    if (dem) {
+      const DemTotals t = dem->totals();
+      row.insert(row.end(), {double(t.particles), t.kinetic_energy, double(t.contacts + t.wall_contacts),
+                             double(t.removed), t.removed_mass});
+    }
     ts.row(row);
   };
   SnapshotIndex snaps{prog.snapshot_files};
+  std::unique_ptr<ParticleWriter> particle_writer;
+  if (dem) {
+    particle_writer = std::make_unique<ParticleWriter>(dir, sim.particles->comm);
+    particle_writer->resume(prog.snapshots_written, prog.particle_snapshot_files);
+  }
   long snapshot_step = -1;  // step of this process's last snapshot (the index lives on rank 0 only)
   auto snapshot = [&]() {
     write_snapshot(sim, dir, prog.snapshots_written++, snaps);
     prog.snapshot_files = snaps.entries;
+    if (particle_writer) {  // particles.pvd beside fields.pvd, at the same times
+      particle_writer->write(dem->particles(), sim.st.time);
+      prog.particle_snapshot_files = particle_writer->index();
+    }
     snapshot_step = sim.st.step;
   };
+
   const double eps_t = 1e-12 * cfg.t_end;
   auto samples_due = [&]() {
     while (prog.samples_done < int(cfg.sample_times.size()) && sim.st.time >= cfg.sample_times[prog.samples_done] - eps_t)
       sample(sample_tag(cfg.sample_times[prog.samples_done++]));
   };
+  if (dem && !restarted) dem->initialize();  // injections due at t = 0, contact forces
   if (!restarted) {
     diagnostics_row();
     samples_due();
@@ -352,12 +396,14 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
 
   while (sim.st.time < cfg.t_end - eps_t && (cfg.max_steps < 0 || sim.st.step < cfg.max_steps)) {
     double dt = cfg.dt_fixed > 0 ? cfg.dt_fixed : std::min(stable_dt(sim), 1.1 * dt_prev);
+    if (dem && cfg.dt_fixed <= 0) dt = std::min(dt, particle_dt_limit(*dem, g));
     if (cfg.dt_fixed > 0) {
       const double limit = stable_dt(sim);
       if (dt > limit * 1.0000001 && sim.st.step == step0)
         log.warn("time.dt = %g s is above the stable limit %g s (cfl %g); the run may blow up\n", dt, limit, cfg.cfl);
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
+    if (dem) dem->advance(dt);  // DEM sub-steps over the fluid step (no fluid forces yet)
     advance(sim, dt);
     dt_prev = sim.st.dt;
 
@@ -418,7 +464,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     // Checkpoint first: it then holds exactly what an uninterrupted run has at this step, so a
     // restart continues bit for bit (the final row and snapshot below are extras of this stop).
     write_checkpoint(sim, prog, dir);
-    if (prog.front_t.empty() || prog.front_t.back() < sim.st.time) diagnostics_row();
+    if (last_row_time < sim.st.time) diagnostics_row();
     // Not twice at one step: the loop has written one when time.end is a multiple of the interval.
     if (snapshot_step != sim.st.step) snapshot();
     sample("final");
@@ -477,6 +523,21 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   if (!cfg.scalars.empty()) {
     js.add_raw("scalar_budget", budgets.str());
     js.add("sediment_budget_relative_error", worst);
+  }
+  if (dem) {
+    const DemTotals t = dem->totals();
+    std::ostringstream pj;
+    pj << "{\"coupling\": " << json_string(particle_case->coupling) << ", \"particles\": " << t.particles
+       << ", \"injected\": " << t.injected << ", \"unplaced\": " << t.unplaced << ", \"removed\": " << t.removed
+       << ", \"removed_mass\": " << json_number(t.removed_mass, 12) << ", \"removed_by_face\": {";
+    for (int f = 0; f < kFaces; ++f) pj << (f ? ", " : "") << json_string(face_name(f)) << ": " << t.removed_by_face[size_t(f)];
+    pj << "}, \"kinetic_energy\": " << json_number(t.kinetic_energy, 12) << ", \"contacts\": " << t.contacts
+       << ", \"wall_contacts\": " << t.wall_contacts << ", \"max_overlap_ratio\": " << json_number(t.max_overlap_ratio, 6)
+       << ", \"dem_dt\": " << json_number(dem->settings().dt, 6) << ", \"dem_steps\": " << dem->steps() << "}";
+    js.add_raw("particles", pj.str());
+    if (t.removed > 0)
+      log.info("particles: %ld left the domain through open faces (%.4g kg), counted in summary.json\n", t.removed,
+               t.removed_mass);
   }
   // Span-averaged side view of the front scalar for the plots.
   if (front_s >= 0) {

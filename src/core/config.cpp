@@ -323,6 +323,8 @@ Config parse_config(toml::table& doc) {
     c.plots = o.boolean("plots", true);
     o.finish();
   }
+  c.particles = root.has("particles");
+  root.leave_to_others("particles");
   root.finish();
   for (int f = 0; f < kFaces; ++f) {
     // A Dirichlet-pressure outflow must cover its whole face: the FFT solver needs one pressure

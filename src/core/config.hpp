@@ -105,6 +105,8 @@ struct Config {
   double snapshot_interval = 0.0;  // field snapshots [s], 0: only at the end
   double checkpoint_interval = 0.0;  // [s] of simulated time, 0: only at the end
   bool plots = true;
+  // [particles]: Lagrangian particles in the flow (read and validated by coupling/particles_setup)
+  bool particles = false;
 
   bool periodic(int axis) const { return faces[2 * axis].type == FaceType::Periodic; }
   int scalar_index(const std::string& name) const;

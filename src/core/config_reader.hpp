@@ -42,6 +42,8 @@ class TableReader {
   TableReader(toml::table& table, std::string path);
 
   bool has(std::string_view key) const;
+  // Marks a key as read elsewhere (a section another reader validates), so finish() accepts it.
+  void leave_to_others(std::string_view key) { used_.insert(std::string(key)); }
   double real(std::string_view key, double fallback, Range allowed = Range::any());
   double real_required(std::string_view key, Range allowed = Range::any());
   long integer(std::string_view key, long fallback, Range allowed = Range::any());

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 
 namespace turbid {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 
 namespace turbid {
 

@@ -19,8 +19,10 @@ namespace {
 // 02: deposits, erosion; 03: the process grid px x pz (a field's slab on a rank depends on it,
 // and two grids can give slabs of one length: 2 x 1 and 1 x 2 on an nx = nz grid); 04: each
 // scalar's initial inventory, appended (the sediment budget of a continued run then counts from
-// the original start, not from the restart).
-constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '4'};
+// the original start, not from the restart); 05: the particle snapshots' index, appended, and
+// with a [particles] section the particles in particles_NNNN.bin beside each rank file.
+constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '5'};
+constexpr char kMagic04[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '4'};
 constexpr char kMagic03[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
 constexpr char kMagic02[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '2'};
 
@@ -74,6 +76,19 @@ std::string rank_file(const std::string& dir, int rank) {
   char b[32];
   std::snprintf(b, sizeof b, "/rank_%04d.bin", rank);
   return dir + b;
+}
+
+std::string particle_file(const std::string& dir, int rank) {
+  char b[40];
+  std::snprintf(b, sizeof b, "/particles_%04d.bin", rank);
+  return dir + b;
+}
+
+// The particle files of a checkpoint: particles_0000.bin on, as many as there are.
+std::vector<std::string> particle_files(const std::string& dir) {
+  std::vector<std::string> files;
+  while (fs::exists(particle_file(dir, int(files.size())))) files.push_back(particle_file(dir, int(files.size())));
+  return files;
 }
 
 // The fields a checkpoint holds, in order (const or mutable, after the simulation's constness).
@@ -133,8 +148,19 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
       w.put_str(name);
     }
     w.put_vec(prog.initial_inventory);
+    w.put(std::uint64_t(prog.particle_snapshot_files.size()));
+    for (const auto& [t, name] : prog.particle_snapshot_files) {
+      w.put(t);
+      w.put_str(name);
+    }
     w.f.flush();
     if (!w.f) throw std::runtime_error("cannot write checkpoint " + rank_file(tmp, d.rank));
+  }
+  if (sim.particles) {
+    std::ofstream pf(particle_file(tmp, d.rank), std::ios::binary);
+    sim.particles->dem->write_state(pf);
+    pf.flush();
+    if (!pf) throw std::runtime_error("cannot write checkpoint " + particle_file(tmp, d.rank));
   }
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.
@@ -161,7 +187,8 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   r.f.read(magic, sizeof magic);
   const bool v02 = r.f && std::equal(magic, magic + 8, kMagic02);
   const bool v03 = r.f && std::equal(magic, magic + 8, kMagic03);
-  if (!r.f || !(v02 || v03 || std::equal(magic, magic + 8, kMagic)))
+  const bool v04 = r.f && std::equal(magic, magic + 8, kMagic04);
+  if (!r.f || !(v02 || v03 || v04 || std::equal(magic, magic + 8, kMagic)))
     throw std::runtime_error(r.path + " is not a turbid checkpoint");
   const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>(), nz = r.get<std::int32_t>();
   const int size = r.get<std::int32_t>(), rank = r.get<std::int32_t>();
@@ -227,6 +254,20 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
     if (prog.initial_inventory.size() != sim.st.c.size())
       throw std::runtime_error("checkpoint initial inventories do not match the scalars");
   }
+  prog.particle_snapshot_files.clear();
+  if (!v02 && !v03 && !v04) {
+    const auto npsnap = r.get<std::uint64_t>();
+    for (std::uint64_t q = 0; q < npsnap; ++q) {
+      const double t = r.get<double>();
+      prog.particle_snapshot_files.emplace_back(t, r.get_str());
+    }
+  }
+  const std::vector<std::string> pfiles = particle_files(dir);
+  if (sim.particles && pfiles.empty())
+    throw std::runtime_error("the checkpoint holds no particles, and the case has a [particles] section");
+  if (!sim.particles && !pfiles.empty())
+    throw std::runtime_error("the checkpoint holds particles, and the case has no [particles] section");
+  if (sim.particles) sim.particles->dem->read_state(pfiles);
 }
 
 bool import_fft_plans(const std::string& checkpoint_dir, int rank) {

@@ -1,6 +1,8 @@
 #pragma once
 // Checkpoint/restart. Each rank writes its whole state (fields with ghosts, budgets, deposit maps, outflow
-// values, counters, run progress) in binary to RUN/checkpoint.tmp/rank_NNNN.bin; once all ranks
+// values, counters, run progress) in binary to RUN/checkpoint.tmp/rank_NNNN.bin, and with
+// particles the DEM's state to particles_NNNN.bin (DemSystem::write_state: a restart on another
+// rank count re-distributes the particles; the fields need the same rank count); once all ranks
 // are done, rank 0 swaps the folder in place of RUN/checkpoint (the previous one is kept as
 // checkpoint.old until the swap is complete), so a crash mid-write never destroys the last good
 // checkpoint. Reading restores the state bit for bit on the same number of ranks.
@@ -8,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 
 namespace turbid {
 
@@ -22,6 +24,7 @@ struct RunProgress {
   // Each scalar's volume in the domain when the run first started (global, the same on every
   // rank): the budget's "initial". Format 04 on; empty after reading an older checkpoint.
   std::vector<double> initial_inventory;
+  std::vector<std::pair<double, std::string>> particle_snapshot_files;  // particles.pvd (rank 0)
 };
 
 void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std::string& run_dir);

@@ -54,41 +54,12 @@ double min_diameter(const SizeDistribution& s) {
 
 }  // namespace
 
-DemCase read_dem_case(toml::table& doc) {
-  DemCase c;
-  TableReader root(doc, "");
-  {
-    TableReader t = root.table("time");
-    c.t_end = t.real("end", 1.0, Range::positive());
-    c.settings.dt = t.real("dt", 0.0, Range::nonnegative());
-    t.finish();
-  }
-  {
-    TableReader o = root.table("output");
-    c.snapshot_interval = o.real("snapshot_interval", c.t_end / 20, Range::nonnegative());
-    c.series_interval = o.real("series_interval", c.t_end / 200, Range::positive());
-    c.progress_interval = o.real("progress_interval", 2.0, Range::positive());
-    o.finish();
-  }
-  TableReader d = root.table("dem");
+void read_dem_models(TableReader& d, DemCase& c) {
   DemSettings& s = c.settings;
-  s.box_lo = vec3(d.reals("box_min", {0, 0, 0}, 3));
-  s.box_hi = vec3(d.reals("box_max", {0.1, 0.2, 0.1}, 3));
-  for (int k = 0; k < 3; ++k)
-    if (!(s.box_hi[k] > s.box_lo[k])) d.fail("box_max", "every entry must exceed the matching box_min entry");
-  {
-    TableReader f = d.table("faces");
-    const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
-    for (size_t k = 0; k < 6; ++k) s.face_is_wall[k] = f.choice(names[k], "wall", {"wall", "open"}) == "wall";
-    f.finish();
-  }
-  s.gravity = vec3(d.reals("gravity", {0, -9.81, 0}, 3));
   s.integrator = d.choice("integrator", "verlet", {"verlet", "euler"}) == "verlet" ? Integrator::velocity_verlet
                                                                                  : Integrator::euler;
   const double skin = d.real("skin", 0.0, Range::nonnegative());
   c.impact_velocity = d.real("impact_velocity", 0.0, Range::nonnegative());
-  s.px = static_cast<int>(d.integer("px", 0, Range::nonnegative()));
-  s.pz = static_cast<int>(d.integer("pz", 0, Range::nonnegative()));
 
   // Materials: an array of tables, one default entry when absent.
   if (!d.has("materials")) {
@@ -176,6 +147,8 @@ DemCase read_dem_case(toml::table& doc) {
     c.injectors.push_back(j);
   }
   if (c.injectors.empty()) d.fail("injection", "at least one [[dem.injection]] block is needed");
+  c.d_min = d_min_all;
+  c.d_max = d_max_all;
   s.skin = skin > 0 ? skin : 0.1 * d_max_all;
   d.raw().insert_or_assign("skin", s.skin);
   if (c.impact_velocity == 0) {
@@ -183,8 +156,49 @@ DemCase read_dem_case(toml::table& doc) {
     c.impact_velocity = v_inj + std::sqrt(2 * norm(s.gravity) * height);
     d.raw().insert_or_assign("impact_velocity", c.impact_velocity);
   }
+}
+
+DemCase read_dem_case(toml::table& doc) {
+  DemCase c;
+  TableReader root(doc, "");
+  {
+    TableReader t = root.table("time");
+    c.t_end = t.real("end", 1.0, Range::positive());
+    c.settings.dt = t.real("dt", 0.0, Range::nonnegative());
+    t.finish();
+  }
+  {
+    TableReader o = root.table("output");
+    c.snapshot_interval = o.real("snapshot_interval", c.t_end / 20, Range::nonnegative());
+    c.series_interval = o.real("series_interval", c.t_end / 200, Range::positive());
+    c.progress_interval = o.real("progress_interval", 2.0, Range::positive());
+    o.finish();
+  }
+  TableReader d = root.table("dem");
+  DemSettings& s = c.settings;
+  s.box_lo = vec3(d.reals("box_min", {0, 0, 0}, 3));
+  s.box_hi = vec3(d.reals("box_max", {0.1, 0.2, 0.1}, 3));
+  for (int k = 0; k < 3; ++k)
+    if (!(s.box_hi[k] > s.box_lo[k])) d.fail("box_max", "every entry must exceed the matching box_min entry");
+  {
+    TableReader f = d.table("faces");
+    const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+    for (size_t k = 0; k < 6; ++k) s.face_is_wall[k] = f.choice(names[k], "wall", {"wall", "open"}) == "wall";
+    f.finish();
+  }
+  s.gravity = vec3(d.reals("gravity", {0, -9.81, 0}, 3));
+  s.px = static_cast<int>(d.integer("px", 0, Range::nonnegative()));
+  s.pz = static_cast<int>(d.integer("pz", 0, Range::nonnegative()));
+  read_dem_models(d, c);
   d.finish();
   root.finish();
+  dem_time_step(c, "time.dt");
+  return c;
+}
+
+void dem_time_step(DemCase& c, const std::string& dt_key) {
+  DemSettings& s = c.settings;
+  const double d_min_all = c.d_min;
 
   // Time step.
   c.dt_rayleigh = std::numeric_limits<double>::infinity();
@@ -205,9 +219,9 @@ DemCase read_dem_case(toml::table& doc) {
   const double hard = std::min(0.5 * c.dt_rayleigh, c.dt_hertz / 8);
   char msg[400];
   std::snprintf(msg, sizeof msg,
-                "time.dt = %.4g s is above the stable DEM step: Rayleigh time %.4g s (smallest radius %.4g m), "
+                "%s = %.4g s is above the stable DEM step: Rayleigh time %.4g s (smallest radius %.4g m), "
                 "contact time %.4g s at impact speed %.3g m/s; recommended dt <= %.4g s (0.2 t_R, t_c/20)",
-                s.dt, c.dt_rayleigh, r, c.dt_hertz, c.impact_velocity, c.dt_recommended);
+                dt_key.c_str(), s.dt, c.dt_rayleigh, r, c.dt_hertz, c.impact_velocity, c.dt_recommended);
   if (s.dt == 0) {
     s.dt = c.dt_recommended;
   } else if (s.dt > hard) {
@@ -217,7 +231,6 @@ DemCase read_dem_case(toml::table& doc) {
   } else if (s.dt > c.dt_recommended) {
     std::fprintf(stderr, "warning: %s\n", msg);
   }
-  return c;
 }
 
 }  // namespace turbid

@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "core/config_reader.hpp"
 #include "particles/dem_system.hpp"
 
 namespace turbid {
@@ -20,13 +21,21 @@ struct DemCase {
   double progress_interval = 2.0;   // wall seconds between progress lines
   // Time-step check (filled by the parser, reported in summary.json).
   double dt_rayleigh = 0, dt_hertz = 0, dt_recommended = 0, impact_velocity = 0;
+  double d_min = 0, d_max = 0;  // smallest and largest simulated diameter of the injectors [m]
 };
 
 // Reads and validates; throws ConfigError naming the key, the value and what is allowed.
 DemCase read_dem_case(toml::table& doc);
 
-// Time-step limits for the case: Rayleigh time of the smallest particle and the Hertz contact
-// time of two of the smallest particles meeting at impact_velocity (time_step.hpp).
-void dem_time_step_limits(DemCase& c);
+// The keys a DEM-only [dem] table and a flow case's [particles] table share: integrator, skin,
+// impact_velocity, materials, wall_material, contact, walls, injection. The box, its faces and
+// gravity must be in c.settings already (injection regions are checked against the box).
+void read_dem_models(TableReader& d, DemCase& c);
+
+// The DEM step: the Rayleigh time of the smallest particle and the Hertz contact time of two of
+// the smallest particles meeting at impact_velocity (time_step.hpp) give the recommended step,
+// taken when settings.dt is 0; a larger one is a warning, one far above it an error naming
+// dt_key.
+void dem_time_step(DemCase& c, const std::string& dt_key);
 
 }  // namespace turbid

@@ -16,8 +16,15 @@ namespace turbid {
 class ParticleWriter {
  public:
   ParticleWriter(std::string run_dir, MPI_Comm comm);
-  // Writes snapshot number n (collective).
+  // Writes the next snapshot (collective).
   void write(const ParticleStore& p, double time);
+  // Continues the numbering and index of an earlier part of the run (a restart): count
+  // snapshots written, index the (time, file) list of rank 0 (empty on the others).
+  void resume(int count, std::vector<std::pair<double, std::string>> index) {
+    count_ = count;
+    entries_ = std::move(index);
+  }
+  const std::vector<std::pair<double, std::string>>& index() const { return entries_; }
 
  private:
   std::string dir_;

@@ -10,8 +10,10 @@
 
 namespace turbid {
 
-DemSystem::DemSystem(MPI_Comm comm, DemSettings s) : s_(std::move(s)) {
-  part_ = make_partition(comm, s_.box_lo, s_.box_hi, s_.px, s_.pz);
+DemSystem::DemSystem(MPI_Comm comm, DemSettings s)
+    : DemSystem(make_partition(comm, s.box_lo, s.box_hi, s.px, s.pz), s) {}
+
+DemSystem::DemSystem(DemPartition part, DemSettings s) : s_(std::move(s)), part_(std::move(part)) {
   table_ = make_contact_table(s_.model, s_.materials, s_.wall_material, s_.particle_props, s_.wall_props);
   for (int f = 0; f < 6; ++f)
     if (s_.face_is_wall[static_cast<size_t>(f)]) walls_.push_back(box_face(f, s_.box_lo, s_.box_hi));
@@ -55,14 +57,21 @@ size_t DemSystem::insert(Injector& inj, const std::vector<Candidate>& cands) {
   for (const auto& c : cands) r_new = std::max(r_new, c.radius);
   r_max_ = std::max(r_max_, r_new);
   const double h = 2 * r_max_;
-  // Existing local particles near the injection region.
+  // Existing local particles near the injection region, and along periodic axes their images
+  // one period away (a new particle must not overlap those either); new ones likewise.
   SphereHash existing{h, {}}, batch{h, {}};
   const Vec3 lo = inj.spec().lo, hi = inj.spec().hi;
-  for (size_t i = 0; i < p_.n_local; ++i) {
-    const Vec3& x = p_.pos[i];
-    if (x.x > lo.x - h && x.x < hi.x + h && x.y > lo.y - h && x.y < hi.y + h && x.z > lo.z - h && x.z < hi.z + h)
-      existing.add(x, p_.radius[i]);
-  }
+  const double lx = s_.box_hi.x - s_.box_lo.x, lz = s_.box_hi.z - s_.box_lo.z;
+  const int mx = part_.periodic_x ? 1 : 0, mz = part_.periodic_z ? 1 : 0;
+  auto add_with_images = [&](SphereHash& hash, const Vec3& x0, double r) {
+    for (int a = -mx; a <= mx; ++a)
+      for (int c = -mz; c <= mz; ++c) {
+        const Vec3 x{x0.x + a * lx, x0.y, x0.z + c * lz};
+        if (x.x > lo.x - h && x.x < hi.x + h && x.y > lo.y - h && x.y < hi.y + h && x.z > lo.z - h && x.z < hi.z + h)
+          hash.add(x, r);
+      }
+  };
+  for (size_t i = 0; i < p_.n_local; ++i) add_with_images(existing, p_.pos[i], p_.radius[i]);
   std::vector<size_t> pending(cands.size());
   for (size_t k = 0; k < cands.size(); ++k) pending[k] = k;
   std::vector<Vec3> where(cands.size());
@@ -82,7 +91,7 @@ size_t DemSystem::insert(Injector& inj, const std::vector<Candidate>& cands) {
       if (blocked[q] || batch.overlaps(where[k], cands[k].radius)) {
         still.push_back(k);
       } else {
-        batch.add(where[k], cands[k].radius);
+        add_with_images(batch, where[k], cands[k].radius);
         accepted.push_back(k);
       }
     }
@@ -147,19 +156,32 @@ void DemSystem::inject_due() {
 void DemSystem::remove_escaped() {
   long gone = 0, through_wall = 0;
   size_t kept = 0;
+  const bool periodic[3] = {part_.periodic_x, false, part_.periodic_z};
   for (size_t i = 0; i < p_.n_local; ++i) {
-    const Vec3& x = p_.pos[i];
+    Vec3& x = p_.pos[i];
+    // Across a periodic face a particle comes back on the other side (it moved less than the
+    // skin since the last build, so one period at most).
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k] && std::isfinite(x[k])) {
+        const double period = s_.box_hi[k] - s_.box_lo[k];
+        if (x[k] < s_.box_lo[k]) x[k] += period;
+        else if (x[k] >= s_.box_hi[k]) x[k] -= period;
+      }
     bool out = false, wall = false;
+    int face = -1;
     for (int k = 0; k < 3; ++k) {
       if (x[k] < s_.box_lo[k] || x[k] > s_.box_hi[k] || !std::isfinite(x[k])) {
         out = true;
-        const int face = 2 * k + (x[k] > s_.box_hi[k] ? 1 : 0);
-        wall = wall || s_.face_is_wall[static_cast<size_t>(face)];
+        const int f = 2 * k + (x[k] > s_.box_hi[k] ? 1 : 0);
+        if (face < 0) face = f;
+        wall = wall || s_.face_is_wall[static_cast<size_t>(f)];
       }
     }
     if (out) {
       ++gone;
       if (wall) ++through_wall;
+      ++removed_by_face_[static_cast<size_t>(face < 0 ? 0 : face)];
+      removed_mass_ += p_.mass(i);
       continue;
     }
     if (kept != i) p_.copy(kept, i);
@@ -180,6 +202,7 @@ void DemSystem::rebuild() {
   lists_valid_ = false;
   p_.drop_ghosts();
   records_.items.clear();
+  records_.items.swap(restart_records_.items);
   if (part_.size > 1) history_.collect_leaving(p_, part_, records_);
   remove_escaped();
   migrate(p_, records_, part_);
@@ -243,7 +266,7 @@ void DemSystem::initialize(const ExternalForce& ext) {
 void DemSystem::ensure_forces(const ExternalForce& ext) {
   if (!lists_valid_ || rebuild_due_) rebuild();
   if (!forces_valid_) {
-    if (part_.size > 1) update_ghosts(p_, part_, ghosts_);
+    if (part_.exchanges()) update_ghosts(p_, part_, ghosts_);
     forces(0.0, ext);  // a re-evaluation at the same state: the history does not advance
   }
 }
@@ -268,7 +291,7 @@ void DemSystem::finish_step(double dt, double moved2, const ExternalForce& ext) 
   if (!injectors_.empty()) inject_due();
   if (part_.size > 1) MPI_Allreduce(MPI_IN_PLACE, &moved2, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
   if (rebuild_due_ || moved2 > 0.25 * s_.skin * s_.skin) rebuild();
-  else if (part_.size > 1) update_ghosts(p_, part_, ghosts_);
+  else if (part_.exchanges()) update_ghosts(p_, part_, ghosts_);
   forces(dt, ext);
 }
 
@@ -297,8 +320,9 @@ void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
 }
 
 DemTotals DemSystem::totals() const {
-  double v[7] = {static_cast<double>(p_.n_local), 0, 0, 0, static_cast<double>(stats_.particle_contacts),
-                 static_cast<double>(stats_.wall_contacts), static_cast<double>(removed_)};
+  double v[14] = {static_cast<double>(p_.n_local), 0, 0, 0, static_cast<double>(stats_.particle_contacts),
+                  static_cast<double>(stats_.wall_contacts), static_cast<double>(removed_), removed_mass_};
+  for (size_t f = 0; f < 6; ++f) v[8 + f] = static_cast<double>(removed_by_face_[f]);
   for (size_t i = 0; i < p_.n_local; ++i) {
     const double m = p_.mass(i);
     v[1] += 0.5 * m * norm2(p_.vel[i]);
@@ -307,7 +331,7 @@ DemTotals DemSystem::totals() const {
   }
   double mx = stats_.max_overlap_ratio;
   if (part_.size > 1) {
-    MPI_Allreduce(MPI_IN_PLACE, v, 7, MPI_DOUBLE, MPI_SUM, part_.comm);
+    MPI_Allreduce(MPI_IN_PLACE, v, 14, MPI_DOUBLE, MPI_SUM, part_.comm);
     MPI_Allreduce(MPI_IN_PLACE, &mx, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
   }
   DemTotals t;
@@ -318,6 +342,8 @@ DemTotals DemSystem::totals() const {
   t.contacts = std::lround(v[4]);
   t.wall_contacts = std::lround(v[5]);
   t.removed = std::lround(v[6]);
+  t.removed_mass = v[7];
+  for (size_t f = 0; f < 6; ++f) t.removed_by_face[f] = std::lround(v[8 + f]);
   t.max_overlap_ratio = mx;
   t.injected = injected_;
   t.unplaced = unplaced_;

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,9 @@ enum class Integrator { velocity_verlet, euler };
 
 struct DemSettings {
   Vec3 box_lo{0, 0, 0}, box_hi{0.1, 0.2, 0.1};
-  std::array<bool, 6> face_is_wall{true, true, true, true, true, true};  // x-, x+, y-, y+, z-, z+
+  // x-, x+, y-, y+, z-, z+: a wall, or open (a particle crossing it leaves the box, counted per
+  // face). A periodic axis (DemPartition) has neither.
+  std::array<bool, 6> face_is_wall{true, true, true, true, true, true};
   Vec3 gravity{0, -9.81, 0};
   double dt = 1e-5;
   Integrator integrator = Integrator::velocity_verlet;
@@ -54,6 +57,8 @@ struct DemTotals {  // global over ranks
   long contacts = 0, wall_contacts = 0;
   double max_overlap_ratio = 0;  // max delta / R
   long injected = 0, removed = 0, unplaced = 0, rebuilds = 0;
+  double removed_mass = 0;                  // kg of the removed particles (parcels: real mass)
+  std::array<long, 6> removed_by_face{};    // particles that left through each face
 };
 
 struct DemMemory {  // bytes per local particle, averaged over ranks
@@ -67,6 +72,8 @@ class DemSystem {
   using ExternalForce = std::function<void(ParticleStore&)>;
 
   DemSystem(MPI_Comm comm, DemSettings s);
+  // On a given partition (a flow case: the fluid's column blocks and periodic axes).
+  DemSystem(DemPartition part, DemSettings s);
   void add_injector(const InjectorSpec& spec);
   // Places candidates without overlap (same result on every rank); returns how many fit.
   size_t insert(Injector& inj, const std::vector<Candidate>& cands);
@@ -81,6 +88,17 @@ class DemSystem {
   // n steps of dt (the same as n calls of step, with the kicks between steps fused).
   void advance_steps(long n, double dt, const ExternalForce& ext = {});
   void advance(double dt_outer, const ExternalForce& ext = {});
+
+  // Checkpoint. write_state writes this rank's whole state between steps: counters, injectors,
+  // particles with their ghosts, forces and the position of the last build, the pair and wall
+  // lists with their tangential history, the ghost plan, and the open contacts as records. The
+  // run goes on untouched. read_state reads the files of all ranks of the run that wrote them:
+  // on the same rank count a rank takes back exactly its own state, so the restarted run
+  // repeats the uninterrupted one bit for bit; on another rank count each rank keeps the
+  // particles it owns with their contacts' records and builds new lists (the counters of
+  // removed particles go to rank 0). Throws std::runtime_error on a file that does not fit.
+  void write_state(std::ostream& out) const;
+  void read_state(const std::vector<std::string>& files);
 
   DemTotals totals() const;  // collective
   DemMemory memory() const;  // collective
@@ -121,6 +139,9 @@ class DemSystem {
   ContactStats stats_;
   double t_ = 0, r_max_ = 0;
   long steps_ = 0, next_id_ = 0, injected_ = 0, removed_ = 0, unplaced_ = 0, rebuilds_ = 0;
+  std::array<long, 6> removed_by_face_{};
+  double removed_mass_ = 0;
+  ContactRecords restart_records_;  // contact history read from a checkpoint, for the next build
   bool lists_valid_ = false, forces_valid_ = false, rebuild_due_ = true;
 };
 

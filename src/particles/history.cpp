@@ -34,7 +34,9 @@ void HistorySnapshot::take(const ParticleStore& p, PairList& pairs, WallList& wa
   int64_t max_id = -1;
   for (int64_t id : ids_) max_id = std::max(max_id, id);
   if (index_of_id_.size() < static_cast<size_t>(max_id + 1)) index_of_id_.resize(static_cast<size_t>(max_id + 1), -1);
-  for (size_t i = 0; i < ids_.size(); ++i) index_of_id_[static_cast<size_t>(ids_[i])] = static_cast<int32_t>(i);
+  // A particle can be in the store twice, as a local and as its own periodic image (a ghost,
+  // same id), or as two images: the id maps to the local, whose entries hold its list.
+  for (size_t i = ids_.size(); i-- > 0;) index_of_id_[static_cast<size_t>(ids_[i])] = static_cast<int32_t>(i);
   valid_ = true;
 }
 
@@ -61,18 +63,19 @@ void HistorySnapshot::collect_leaving(const ParticleStore& p, const DemPartition
 void HistorySnapshot::restore(const ParticleStore& p, PairList& pairs, WallList& walls, const ContactRecords& migrated) {
   if (!valid_ && migrated.items.empty()) return;
   const int32_t nl_old = static_cast<int32_t>(n_local_);
-  // xi of the old pair (oa, ob) seen from oa, if the old lists hold it.
-  auto from_old = [&](int32_t oa, int32_t ob, Vec3& xi) {
+  // xi of the old pair of particles a and b (old indices oa, ob; ids ia, ib) seen from a, if the
+  // old lists hold it. Partners compare by id: the partner may have been a periodic image.
+  auto from_old = [&](int32_t oa, int32_t ob, int64_t ia, int64_t ib, Vec3& xi) {
     if (oa < 0 || ob < 0) return false;
     if (oa < nl_old)
       for (uint32_t e = pairs_.offset[oa]; e < pairs_.offset[oa + 1]; ++e)
-        if (pairs_.partner[e] == static_cast<uint32_t>(ob)) {
+        if (ids_[pairs_.partner[e]] == ib) {
           xi = pairs_.history[e];
           return true;
         }
     if (ob < nl_old)
       for (uint32_t e = pairs_.offset[ob]; e < pairs_.offset[ob + 1]; ++e)
-        if (pairs_.partner[e] == static_cast<uint32_t>(oa)) {
+        if (ids_[pairs_.partner[e]] == ia) {
           xi = -pairs_.history[e];
           return true;
         }
@@ -85,7 +88,7 @@ void HistorySnapshot::restore(const ParticleStore& p, PairList& pairs, WallList&
       const double rs = p.radius[a] + p.radius[b];
       if (norm2(p.pos[b] - p.pos[a]) >= rs * rs) continue;  // not touching: no history
       Vec3 xi{};
-      if (!(valid_ && from_old(oa, old_index(p.id[b]), xi))) xi = migrated.find(p.id[a], p.id[b]);
+      if (!(valid_ && from_old(oa, old_index(p.id[b]), p.id[a], p.id[b], xi))) xi = migrated.find(p.id[a], p.id[b]);
       pairs.history[e] = xi;
       pairs.touching[e] = 1;
     }

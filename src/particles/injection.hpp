@@ -9,6 +9,7 @@
 // and is simulated as a coarse-grained sphere of the same density and diameter N^(1/3) d (same
 // solid volume and mass; Bierwisch et al. 2009, J. Mech. Phys. Solids 57:10). Its weight N is
 // stored per particle for the fluid coupling (drag and feedback of N real particles).
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -36,6 +37,13 @@ struct InjectorSpec {
   uint64_t seed = 1;
 };
 
+// What an injector has done so far (checkpoints).
+struct InjectorState {
+  std::array<uint64_t, 4> rng{};
+  bool done_once = false;
+  double next_batch = 0, owed_number = 0, owed_mass = 0;
+};
+
 struct Candidate {
   double radius;            // simulated radius (parcel-scaled)
   Vec3 vel;
@@ -51,6 +59,14 @@ class Injector {
   Vec3 random_position(double radius);
   double simulated_radius(double d) const;
   bool must_fit_all() const { return spec_.count > 0; }
+  InjectorState state() const { return {rng_.state(), done_once_, next_batch_, owed_number_, owed_mass_}; }
+  void set_state(const InjectorState& s) {
+    rng_.set_state(s.rng);
+    done_once_ = s.done_once;
+    next_batch_ = s.next_batch;
+    owed_number_ = s.owed_number;
+    owed_mass_ = s.owed_mass;
+  }
 
  private:
   InjectorSpec spec_;

@@ -7,11 +7,13 @@
 namespace turbid {
 
 int DemPartition::owner_of(const Vec3& x) const {
-  auto block = [](double v, double lo, double hi, int n) {
-    int c = static_cast<int>(std::floor((v - lo) / (hi - lo) * n));
+  auto block = [](double v, double lo, double hi, int n, const std::vector<double>& edges) {
+    int c = 0;
+    if (edges.empty()) c = static_cast<int>(std::floor((v - lo) / (hi - lo) * n));
+    else c = static_cast<int>(std::upper_bound(edges.begin() + 1, edges.end() - 1, v) - (edges.begin() + 1));
     return c < 0 ? 0 : (c >= n ? n - 1 : c);
   };
-  return block(x.x, box_lo.x, box_hi.x, px) * pz + block(x.z, box_lo.z, box_hi.z, pz);
+  return block(x.x, box_lo.x, box_hi.x, px, x_edges) * pz + block(x.z, box_lo.z, box_hi.z, pz, z_edges);
 }
 
 DemPartition make_partition(MPI_Comm comm, const Vec3& lo, const Vec3& hi, int px, int pz) {
@@ -40,6 +42,30 @@ DemPartition make_partition(MPI_Comm comm, const Vec3& lo, const Vec3& hi, int p
   return d;
 }
 
+DemPartition make_partition(MPI_Comm comm, const Vec3& lo, const Vec3& hi, std::vector<double> x_edges,
+                            std::vector<double> z_edges, bool periodic_x, bool periodic_z) {
+  const int px = static_cast<int>(x_edges.size()) - 1, pz = static_cast<int>(z_edges.size()) - 1;
+  DemPartition d = make_partition(comm, lo, hi, px, pz);
+  d.x_edges = std::move(x_edges);
+  d.z_edges = std::move(z_edges);
+  d.x_lo = d.x_edges[static_cast<size_t>(d.cx)];
+  d.x_hi = d.x_edges[static_cast<size_t>(d.cx + 1)];
+  d.z_lo = d.z_edges[static_cast<size_t>(d.cz)];
+  d.z_hi = d.z_edges[static_cast<size_t>(d.cz + 1)];
+  d.periodic_x = periodic_x;
+  d.periodic_z = periodic_z;
+  auto rank_of = [&](int cx, int cz) { return cx * d.pz + cz; };
+  if (periodic_x) {
+    d.west = rank_of((d.cx + d.px - 1) % d.px, d.cz);
+    d.east = rank_of((d.cx + 1) % d.px, d.cz);
+  }
+  if (periodic_z) {
+    d.south = rank_of(d.cx, (d.cz + d.pz - 1) % d.pz);
+    d.north = rank_of(d.cx, (d.cz + 1) % d.pz);
+  }
+  return d;
+}
+
 namespace {
 // Message layouts: a ghost is 15 doubles (id, radius, 1/m, 1/I, material, weight, x, v, w), a
 // migrating particle adds its injection time; a contact record is tag + 5.
@@ -50,11 +76,11 @@ int64_t unbits(double d) { int64_t v; std::memcpy(&v, &d, sizeof v); return v; }
 void put(std::vector<double>& b, const Vec3& v) { b.insert(b.end(), {v.x, v.y, v.z}); }
 Vec3 get3(const double*& s) { Vec3 v{s[0], s[1], s[2]}; s += 3; return v; }
 
-void pack_particle(const ParticleStore& p, size_t i, std::vector<double>& b, bool full) {
+void pack_particle(const ParticleStore& p, size_t i, std::vector<double>& b, bool full, const Vec3& shift = {}) {
   b.push_back(bits(p.id[i]));
   b.insert(b.end(), {p.radius[i], p.inv_mass[i], p.inv_inertia[i], static_cast<double>(p.material[i]),
                      static_cast<double>(p.weight[i])});
-  put(b, p.pos[i]);
+  put(b, p.pos[i] + shift);
   put(b, p.vel[i]);
   put(b, p.omega[i]);
   if (full) b.push_back(p.t_inject[i]);
@@ -164,9 +190,16 @@ void exchange_ghosts(ParticleStore& p, const DemPartition& part, double width, G
   for (auto& s : plan.send) s.clear();
   plan.recv_start.fill(0);
   plan.recv_count.fill(0);
-  if (part.size == 1) return;
+  plan.shift.fill(Vec3{});
+  if (!part.exchanges()) return;
   const int to[4] = {part.west, part.east, part.south, part.north};
   const int from[4] = {part.east, part.west, part.north, part.south};
+  // A ghost sent across a periodic face is the image one period away.
+  const double lx = part.box_hi.x - part.box_lo.x, lz = part.box_hi.z - part.box_lo.z;
+  if (part.periodic_x && part.cx == 0) plan.shift[0].x = lx;
+  if (part.periodic_x && part.cx == part.px - 1) plan.shift[1].x = -lx;
+  if (part.periodic_z && part.cz == 0) plan.shift[2].z = lz;
+  if (part.periodic_z && part.cz == part.pz - 1) plan.shift[3].z = -lz;
   std::vector<double> out, in;
   size_t n = p.n_total();
   for (int stage = 0; stage < 4; ++stage) {
@@ -184,7 +217,7 @@ void exchange_ghosts(ParticleStore& p, const DemPartition& part, double width, G
         if (near) list.push_back(static_cast<uint32_t>(i));
       }
     out.clear();
-    for (uint32_t i : list) pack_particle(p, i, out, false);
+    for (uint32_t i : list) pack_particle(p, i, out, false, plan.shift[static_cast<size_t>(stage)]);
     sendrecv(part.comm, out, to[stage], in, from[stage]);
     plan.recv_start[static_cast<size_t>(stage)] = p.n_total();
     for (const double* s = in.data(); s < in.data() + in.size();) unpack_particle(p, s, false);
@@ -193,14 +226,14 @@ void exchange_ghosts(ParticleStore& p, const DemPartition& part, double width, G
 }
 
 void update_ghosts(ParticleStore& p, const DemPartition& part, const GhostPlan& plan) {
-  if (part.size == 1) return;
+  if (!part.exchanges()) return;
   const int to[4] = {part.west, part.east, part.south, part.north};
   const int from[4] = {part.east, part.west, part.north, part.south};
   std::vector<double> out, in;
   for (size_t stage = 0; stage < 4; ++stage) {
     out.clear();
     for (uint32_t i : plan.send[stage]) {
-      put(out, p.pos[i]);
+      put(out, p.pos[i] + plan.shift[stage]);
       put(out, p.vel[i]);
       put(out, p.omega[i]);
     }

@@ -49,15 +49,20 @@ struct ParticleStore {
   // Calls f on each per-particle array; resize, copy, permute_local and bytes_per_particle go
   // through it, so an array added here is handled by all of them.
   template <class F>
-  void for_each_array(F&& f) { each_array(*this, f); }
+  void for_each_array(F&& f) { each_array(f, *this); }
   template <class F>
-  void for_each_array(F&& f) const { each_array(*this, f); }
+  void for_each_array(F&& f) const { each_array(f, *this); }
+  // Copies particle src of another store into slot dst of this one (all properties).
+  void copy_from(size_t dst, const ParticleStore& other, size_t src) {
+    each_array([dst, src](auto& to, const auto& from) { to[dst] = from[src]; }, *this, other);
+  }
 
  private:
-  template <class Store, class F>
-  static void each_array(Store& s, F& f) {
-    f(s.id), f(s.radius), f(s.inv_mass), f(s.inv_inertia), f(s.pos), f(s.vel), f(s.omega), f(s.force);
-    f(s.torque), f(s.pos_at_build), f(s.t_inject), f(s.material), f(s.weight);
+  // f on the same array of each store in s.
+  template <class F, class... Store>
+  static void each_array(F&& f, Store&... s) {
+    f(s.id...), f(s.radius...), f(s.inv_mass...), f(s.inv_inertia...), f(s.pos...), f(s.vel...), f(s.omega...);
+    f(s.force...), f(s.torque...), f(s.pos_at_build...), f(s.t_inject...), f(s.material...), f(s.weight...);
   }
 };
 

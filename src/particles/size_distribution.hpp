@@ -7,6 +7,7 @@
 //   rosin_rammler  F(d) = 1 - exp(-(d / d_63)^n) (Rosin & Rammler 1933), truncated to
 //                  [d_min, d_max] by drawing F uniformly in [F(d_min), F(d_max)]; the paper's
 //                  coarse fraction is 12-200 um.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <variant>
@@ -21,6 +22,9 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
   double normal();  // Box-Muller
+  // The generator's whole state (checkpoints).
+  std::array<uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<uint64_t, 4>& s) { s_[0] = s[0], s_[1] = s[1], s_[2] = s[2], s_[3] = s[3]; }
 
  private:
   uint64_t s_[4];

@@ -36,7 +36,7 @@ SedimentModel make_sediment_model(const Config& c, const Field& like, int nx, in
       e.g = c.gravity;
     }
   }
-  // (with a constant Sc_t the sweeps read nu_t / Sc_t from nu_t itself: app/step.cpp)
+  // (with a constant Sc_t the sweeps read nu_t / Sc_t from nu_t itself: solver/step.cpp)
   if (ns > 0 && c.schmidt_sgs_mode == "dynamic") m.alpha_sgs = Field(like.nx, like.ny, like.nz, like.ng);
   m.hindrance_of.assign(ns, -1);
   for (std::size_t s = 0; s < ns; ++s) {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 #include "core/config_reader.hpp"
 #include "flow/projection.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 
 namespace turbid::testing {
 

@@ -6,7 +6,7 @@
 //    U = U^2h/Uh, h = (Uh)^2/U^2h, C = UCh/Uh; the depth-averaged profile and the front position
 //    interpolated between cell centres; deposit maps (mass per area, rho_p D) and the deposit
 //    inventory (volume, int D dA);
-//  - the dynamic SGS diffusivity of the scalars (app/step.cpp, dynamic_sgs_diffusivity; paper
+//  - the dynamic SGS diffusivity of the scalars (solver/step.cpp, dynamic_sgs_diffusivity; paper
 //    eq. 5-7 in sediment/schmidt.hpp): alpha = nu_t / (0.4 exp(-2.5 F_k) + 1),
 //    F_k = C_e nu_t / (C_k Delta^2 N), N^2 = -g d(R c)/dy, against the formula written out here
 //    with std::exp and std::sqrt;

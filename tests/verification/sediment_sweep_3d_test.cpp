@@ -554,7 +554,7 @@ TEST(SweepTwoD, MatchesTheGeneralPathAndRunsInPlace) {
 
 // The step forms the momentum tendencies plane by plane, each plane just before the scalar
 // sweep of that plane, which with one class overwrites the buoyancy field in place
-// (app/step.cpp). That is exact only if the tendencies of plane k read the buoyancy of plane k
+// (solver/step.cpp). That is exact only if the tendencies of plane k read the buoyancy of plane k
 // alone. Checked on a stretched 3-D grid with random u, v, w, nu_t and buoyancy, SGS viscosity on
 // and gravity with an x component: momentum_rhs over planes [k, k + 1), with every other plane of
 // the buoyancy field set to NaN, must give the tendencies of plane k of the full call bit for

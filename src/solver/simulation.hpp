@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "coupling/particles_setup.hpp"
 #include "core/grid.hpp"
 #include "core/log.hpp"
 #include "core/phase_times.hpp"
@@ -45,6 +46,8 @@ struct Simulation {
   double max_acceleration = 0.0;  // bound on buoyancy + body force [m/s2], limits dt from rest
   double min_cell_size = 0.0;
   PhaseTimes phase_times;  // wall time per phase of advance() and stable_dt(), summed
+  // Lagrangian particles of a [particles] section (null without one), on the fluid's partition.
+  std::unique_ptr<ParticleSystem> particles;
 
   Simulation() = default;
   Simulation(const Simulation&) = delete;

@@ -1,4 +1,4 @@
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 namespace turbid {
 
 Simulation::~Simulation() {
+  particles.reset();  // frees its communicator, a duplicate of the decomposition's
   poisson.reset();
   free_decomp(decomp);
 }

@@ -18,7 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/simulation.hpp"
+#include "solver/simulation.hpp"
 #include "flow/outflow.hpp"
 #include "flow/projection.hpp"
 #include "sediment/bed_exchange.hpp"
@@ -309,7 +309,7 @@ void sgs_viscosity_and_diffusivity(Simulation& sim, const Buoyancy& buoyancy, Ph
 
 }  // namespace
 
-// (Declared, with their descriptions, in app/simulation.hpp.)
+// (Declared, with their descriptions, in solver/simulation.hpp.)
 SgsDiffusivity scalar_sgs_diffusivity(const Simulation& sim) {
   if (forms_dynamic_alpha(sim)) return {&sim.sediment.alpha_sgs, 1.0};
   return {&sim.st.nu_t, sim.dynamic_schmidt ? 1.0 : 1.0 / sim.schmidt_sgs};

@@ -1,0 +1,94 @@
+#include "coupling/particles_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/config_reader.hpp"
+#include "flow/operators.hpp"
+
+namespace turbid {
+
+FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
+  FlowParticles fp;
+  TableReader root(doc, "");
+  TableReader d = root.table("particles");
+  DemSettings& s = fp.dem.settings;
+  s.box_lo = {0, 0, 0};
+  s.box_hi = {c.lx, c.ly, c.lz};
+  for (int f = 0; f < kFaces; ++f) {
+    const FaceType t = c.faces[f].type;
+    s.face_is_wall[static_cast<size_t>(f)] = t == FaceType::Wall || t == FaceType::FreeSlip;
+  }
+  const auto g = gravity_vector(c);
+  s.gravity = {g[0], g[1], g[2]};
+  s.px = c.px;
+  s.pz = c.pz;
+  fp.coupling = d.choice("coupling", "none", {"none"});
+  s.dt = d.real("dt", 0.0, Range::nonnegative());
+  fp.dem.t_end = c.t_end;
+  read_dem_models(d, fp.dem);
+  d.finish();
+  dem_time_step(fp.dem, "particles.dt");
+  return fp;
+}
+
+std::string check_particle_halo(const FlowParticles& fp, const Grid& g, const Config& c, int px, int pz) {
+  const double cutoff = fp.dem.d_max + fp.dem.settings.skin;
+  char b[400];
+  for (int axis : {0, 2}) {
+    const int parts = axis == 0 ? px : pz;
+    const bool periodic = c.periodic(axis);
+    if (parts == 1 && !periodic) continue;
+    const int n = axis == 0 ? g.nx : g.nz;
+    const double h = axis == 0 ? g.dx : g.dz;
+    const double narrowest = (n / parts) * h;  // split_evenly: the shortest block has n / parts cells
+    const double need = parts == 1 ? 2 * cutoff : cutoff;
+    if (narrowest < need) {
+      std::snprintf(b, sizeof b,
+                    "a %s block of %.4g m (%d rank(s) along %s%s) is narrower than the particles' halo needs "
+                    "(%.4g m: %s the largest diameter %.4g m plus the skin %.4g m); use fewer ranks along %s or "
+                    "smaller particles",
+                    axis == 0 ? "x" : "z", narrowest, parts, axis == 0 ? "x" : "z", periodic ? ", periodic" : "",
+                    need, parts == 1 ? "twice" : "", fp.dem.d_max, fp.dem.settings.skin, axis == 0 ? "x" : "z");
+      return b;
+    }
+  }
+  return "";
+}
+
+ParticleSystem::~ParticleSystem() {
+  dem.reset();
+  if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+}
+
+std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, const Decomp& d, const Grid& g) {
+  auto ps = std::make_unique<ParticleSystem>();
+  ps->setup = fp;
+  // Its own communicator: particle messages never meet the fluid's halo exchanges.
+  MPI_Comm_dup(d.comm, &ps->comm);
+  std::vector<double> xe, ze;
+  for (int c = 0; c < d.px; ++c) xe.push_back(d.x_start[static_cast<size_t>(c)] * g.dx);
+  xe.push_back(g.lx);
+  for (int c = 0; c < d.pz; ++c) ze.push_back(d.z_start[static_cast<size_t>(c)] * g.dz);
+  ze.push_back(g.lz);
+  const DemSettings& s = fp.dem.settings;
+  DemPartition part = make_partition(ps->comm, s.box_lo, s.box_hi, std::move(xe), std::move(ze), d.periodic_x,
+                                     d.periodic_z);
+  ps->dem = std::make_unique<DemSystem>(std::move(part), s);
+  for (const InjectorSpec& j : fp.dem.injectors) ps->dem->add_injector(j);
+  return ps;
+}
+
+double particle_dt_limit(const DemSystem& dem, const Grid& g) {
+  const ParticleStore& p = dem.particles();
+  double vmax = 0;
+  for (size_t i = 0; i < p.n_local; ++i)
+    vmax = std::max({vmax, std::abs(p.vel[i].x), std::abs(p.vel[i].y), std::abs(p.vel[i].z)});
+  MPI_Allreduce(MPI_IN_PLACE, &vmax, 1, MPI_DOUBLE, MPI_MAX, dem.partition().comm);
+  double h = std::min(g.dx, *std::min_element(g.dyf.v.begin() + g.ng, g.dyf.v.end() - g.ng));
+  if (g.nz > 1) h = std::min(h, g.dz);
+  return vmax > 0 ? 0.5 * h / vmax : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace turbid

@@ -1,0 +1,62 @@
+#pragma once
+// Lagrangian particles inside a flow case: the [particles] section of a case file, read against
+// the flow's domain, boundaries and process grid, and the DEM built on the fluid's partition.
+//
+// One vocabulary with the flow: the particles' box is the flow domain [0, L] in x, y, z; what a
+// particle meets at a face is the face's boundary type (boundary.*): a wall or free-slip face is
+// a wall, a periodic axis is periodic for the particles too, an inflow or outflow face is open
+// (a particle that crosses it leaves the domain and is counted, by number and mass, per face).
+// Patches painted on a face are the fluid's; a particle meets the face's base type. Gravity is
+// the flow's (domain.gravity tilted by domain.slope). The particle partition is the fluid's
+// Decomp: the rank that owns a column of fluid cells owns the particles in it.
+//
+// coupling = "none" is the only setting so far: particles feel gravity, contacts and walls, not
+// the fluid, and the fluid does not feel them (docs/dem.md).
+#include <mpi.h>
+
+#include <memory>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "core/config.hpp"
+#include "core/grid.hpp"
+#include "parallel/decomp.hpp"
+#include "particles/dem_config.hpp"
+#include "particles/dem_system.hpp"
+
+namespace turbid {
+
+struct FlowParticles {
+  DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
+  std::string coupling = "none";  // how particles and fluid act on each other
+};
+
+// Reads and validates doc's [particles] against the flow configuration c (parse_config(doc)
+// first), writing defaults back; throws ConfigError naming key, value and what is allowed.
+FlowParticles read_flow_particles(toml::table& doc, const Config& c);
+
+// Why the px x pz process grid cannot hold the particles' halo ("" when it can): every block of
+// a split or periodic axis must be at least the interaction cut-off (2 r_max + skin) wide, so
+// that ghosts come from the neighbouring block alone, and a periodic axis over one block twice
+// that, so that a particle meets one image of another at most.
+std::string check_particle_halo(const FlowParticles& fp, const Grid& g, const Config& c, int px, int pz);
+
+// The DEM on the fluid's partition, its injectors added (communicator: a duplicate of the
+// Decomp's, owned by the returned holder).
+struct ParticleSystem {
+  MPI_Comm comm = MPI_COMM_NULL;
+  std::unique_ptr<DemSystem> dem;
+  FlowParticles setup;
+  ParticleSystem() = default;
+  ParticleSystem(const ParticleSystem&) = delete;
+  ParticleSystem& operator=(const ParticleSystem&) = delete;
+  ~ParticleSystem();
+};
+std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, const Decomp& d, const Grid& g);
+
+// The largest outer step with which no particle moves more than half the smallest cell
+// (DESIGN: the particle CFL), from the current velocities (global); infinity without particles.
+double particle_dt_limit(const DemSystem& dem, const Grid& g);
+
+}  // namespace turbid
