@@ -43,6 +43,14 @@ target_compile_definitions(turbid_lib PUBLIC TOML_HEADER_ONLY=0 TURBID_VERSION="
   TURBID_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(turbid_lib PUBLIC MPI::MPI_CXX PkgConfig::FFTW3 tomlplusplus::tomlplusplus)
 
+# The source revision at configure time, for summary.json and run.log ("unknown" outside git).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE TURBID_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TURBID_GIT_REVISION)
+  set(TURBID_GIT_REVISION unknown)
+endif()
+set_source_files_properties(src/app/run_flow.cpp PROPERTIES COMPILE_DEFINITIONS TURBID_GIT_REVISION="${TURBID_GIT_REVISION}")
+
 add_executable(turbid src/app/main.cpp)
 target_link_libraries(turbid PRIVATE turbid_lib CLI11::CLI11)
 

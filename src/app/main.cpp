@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("turbid ") + TURBID_VERSION);
   app.require_subcommand(1);
   turbid::RunOptions opt;
+  opt.command_line.assign(argv, argv + argc);
   auto* run_cmd = app.add_subcommand("run", "run a case");
   run_cmd->add_option("case", opt.case_path, "case file (cases/NAME/case.toml)")->required();
   run_cmd->add_option("--set", opt.overrides, "override a key, e.g. --set time.end=5 --set grid.cells=[64,32,1]");

@@ -188,7 +188,7 @@ std::string restart_command(const RunOptions& opt, const std::string& program, i
 int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::string& program) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  Log log{rank, opt.quiet};
+  Log log{rank, opt.quiet, nullptr};
   // Bad input throws ConfigError before anything is written: the case, the process grid, and on
   // a restart the checkpoint, which is read before its run folder is touched (a restart that
   // does not fit must leave that run's config.resolved.toml as it was).
@@ -248,7 +248,25 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
                         "original run)");
     dir = open_run_dir(out_opt, comm, rank);
   }
-  if (rank == 0) write_file_atomic(dir + "/config.resolved.toml", to_toml_string(doc));
+  // The first part's resolved configuration stays config.resolved.toml; each restart adds
+  // config.resolved.partN.toml (N = 2, 3, ...).
+  std::string resolved = dir + "/config.resolved.toml";
+  for (int part = 2; restarted && fs::exists(resolved); ++part)
+    resolved = dir + "/config.resolved.part" + std::to_string(part) + ".toml";
+  if (rank == 0) write_file_atomic(resolved, to_toml_string(doc));
+  // run.log: what the terminal shows (also under -q), appended to by each restart.
+  std::string command_line;
+  for (const std::string& w : opt.command_line) {
+    if (!command_line.empty()) command_line += ' ';
+    command_line += shell_word(w);
+  }
+  const std::time_t start_time = std::time(nullptr);
+  char start_utc[32];
+  std::strftime(start_utc, sizeof start_utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&start_time));
+  if (!log.open_file(dir + "/run.log", restarted)) log.warn("cannot write %s/run.log\n", dir.c_str());
+  if (log.file)
+    std::fprintf(log.file.get(), "# %s: turbid %s (revision %s), %d rank(s): %s\n", start_utc, TURBID_VERSION,
+                 TURBID_GIT_REVISION, size_of(comm), command_line.c_str());
   const Grid& g = sim.grid;
   log.info("turbid %s: %d x %d x %d cells (%.3g M) on %d rank(s) (%d x %d), LES %s, %zu scalar(s)\n", TURBID_VERSION,
            g.nx, g.ny, g.nz, g.cells() / 1e6, sim.decomp.size, sim.decomp.px, sim.decomp.pz, cfg.les_model.c_str(),
@@ -311,7 +329,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   // error then counts from the restart.
   std::vector<double>& initial_inventory = prog.initial_inventory;
   if (initial_inventory.empty()) {
-    if (restarted) log.info("the checkpoint predates format 04: the sediment budget's error counts from this restart\n");
+    if (restarted && !cfg.scalars.empty()) log.info("the checkpoint predates format 04: the sediment budget's error counts from this restart\n");
     for (size_t s = 0; s < cfg.scalars.size(); ++s) {
       initial_inventory.push_back(scalar_inventory(sim, int(s)));
       if (restarted) {
@@ -473,6 +491,10 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   // ---- summary
   JsonObject js;
   js.add("case", case_name(opt.case_path));
+  js.add("version", std::string(TURBID_VERSION));
+  js.add("git_revision", std::string(TURBID_GIT_REVISION));
+  js.add("command_line", command_line);
+  js.add("start_time", std::string(start_utc));
   js.add("status", stop_reason);
   js.add("time", sim.st.time);
   js.add("steps", double(sim.st.step));

@@ -46,11 +46,11 @@ std::string check_particle_halo(const FlowParticles& fp, const Grid& g, const Co
     const double need = parts == 1 ? 2 * cutoff : cutoff;
     if (narrowest < need) {
       std::snprintf(b, sizeof b,
-                    "a %s block of %.4g m (%d rank(s) along %s%s) is narrower than the particles' halo needs "
-                    "(%.4g m: %s the largest diameter %.4g m plus the skin %.4g m); use fewer ranks along %s or "
-                    "smaller particles",
-                    axis == 0 ? "x" : "z", narrowest, parts, axis == 0 ? "x" : "z", periodic ? ", periodic" : "",
-                    need, parts == 1 ? "twice" : "", fp.dem.d_max, fp.dem.settings.skin, axis == 0 ? "x" : "z");
+                    "the blocks along %s (%d rank(s)%s) are %.4g m wide, narrower than the particles' halo needs: "
+                    "%.4g m (%sthe largest diameter %.4g m plus the skin %.4g m); use fewer ranks along %s or smaller "
+                    "particles",
+                    axis == 0 ? "x" : "z", parts, periodic ? ", periodic" : "", narrowest, need,
+                    parts == 1 ? "twice " : "", fp.dem.d_max, fp.dem.settings.skin, axis == 0 ? "x" : "z");
       return b;
     }
   }

@@ -12,6 +12,7 @@ struct RunOptions {
   std::string restart;        // checkpoint folder to continue from (empty: fresh start)
   bool overwrite = false;     // allow an existing output folder
   bool quiet = false;
+  std::vector<std::string> command_line;  // argv, for run.log and summary.json
 };
 
 // Name of the case: the folder holding case.toml, or the file stem.

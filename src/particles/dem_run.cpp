@@ -24,7 +24,7 @@ int run_dem_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
-  Log log{rank, opt.quiet};
+  Log log{rank, opt.quiet, nullptr};
   DemCase c = read_dem_case(doc);
 
   // Rank 0 creates the folder; its name (or an error) is broadcast.

@@ -25,7 +25,7 @@ finish() {
 }
 # restart_identity NP TOTAL_STEPS CASE ARGS...: runs TOTAL_STEPS straight, and TOTAL_STEPS/2 plus a
 # restart to TOTAL_STEPS, on NP ranks, in folders straightNP and splitNP; passes when every
-# checkpoint file is byte-identical.
+# checkpoint file (fields, and particles where the case has them) is byte-identical.
 restart_identity() {
   local np=$1 total=$2 case=$3; shift 3
   local half=$((total / 2))
@@ -34,6 +34,9 @@ restart_identity() {
   run_np run "$case" "$@" --set time.max_steps=$half --output split$np >/dev/null || fail "first half ($np ranks)"
   run_np run "$case" "$@" --set time.max_steps=$total --restart split$np/checkpoint >/dev/null || fail "restart ($np ranks)"
   local same=1 f
-  for f in straight$np/checkpoint/rank_*.bin; do cmp -s "$f" "split$np/checkpoint/$(basename "$f")" || same=0; done
+  for f in straight$np/checkpoint/rank_*.bin straight$np/checkpoint/particles_*.bin; do
+    [ -e "$f" ] || continue  # no particles
+    cmp -s "$f" "split$np/checkpoint/$(basename "$f")" || same=0
+  done
   [ $same = 1 ] && pass "restart is bit-identical on $np rank(s)" || fail "restart differs on $np rank(s)"
 }

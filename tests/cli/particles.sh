@@ -1,0 +1,119 @@
+# Particles inside a flow case ([particles], coupling "none"): the run folder has particles.pvd
+# beside fields.pvd at the same times, particle columns in timeseries.csv and a particle block in
+# summary.json; particles that cross an outflow face are removed and counted (injected = in the
+# domain + removed, per face and by mass); a restart is bit-identical on 1 and 2 ranks (fields
+# and particles, contact history included); input that does not fit is refused with exit 2 and
+# nothing written.
+source "$(dirname "$0")/common.inc"
+cd "$WORK"
+cat > box.toml <<'TOML'
+[domain]
+length = [0.04, 0.03, 0.02]
+[grid]
+cells = [16, 12, 8]
+[time]
+end = 0.05
+[les]
+model = "none"
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[output]
+interval = 0.005
+snapshot_interval = 0.01
+plots = false
+[particles]
+[[particles.materials]]
+name = "glass"
+density = 2500.0
+youngs_modulus = 5e6
+[particles.wall_material]
+youngs_modulus = 5e6
+[[particles.injection]]
+name = "layer"
+max = [0.04, 0.012, 0.02]
+velocity = [0.3, 0.0, 0.1]
+count = 150
+distribution = "uniform"
+d_min = 1.6e-3
+d_max = 2.4e-3
+[[particles.injection]]
+name = "rain"
+min = [0.0, 0.02, 0.0]
+velocity = [-0.3, -0.2, -0.1]
+number_rate = 4000.0
+interval = 0.005
+diameter = 2e-3
+TOML
+
+"$TURBID" run box.toml -q --output one >/dev/null 2>err1 && pass "flow case with particles runs" || { fail "run"; cat err1; }
+n_fields=$(grep -c "<DataSet" one/fields.pvd)
+n_particles=$(grep -c "<DataSet" one/particles.pvd)
+[ "$n_fields" -ge 5 ] && [ "$n_fields" = "$n_particles" ] && pass "particles.pvd has the $n_fields snapshots of fields.pvd" \
+  || fail "snapshots: fields $n_fields, particles $n_particles"
+/usr/bin/python3 - one <<'PY' && pass "at the same times" || fail "particle and field snapshot times differ"
+import re, sys
+t = [[float(v) for v in re.findall(r'timestep="([^"]*)"', open(sys.argv[1] + f).read())] for f in ("/fields.pvd", "/particles.pvd")]
+assert len(t[0]) == len(t[1]) and all(abs(a - b) <= 1e-6 * max(b, 1e-30) for a, b in zip(*t)), t
+PY
+/usr/bin/python3 - one <<'PY' && pass "timeseries and summary count the particles" || fail "particle columns or summary"
+import csv, json, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/timeseries.csv")))
+s = json.load(open(d + "/summary.json"))["particles"]
+assert s["coupling"] == "none", s
+n = [int(float(r["particles"])) for r in rows]
+assert n[0] >= 150 and n[-1] == s["particles"] and s["particles"] > 150, (n[0], n[-1], s)  # the rain adds
+assert s["injected"] == s["particles"] + s["removed"], s
+assert all(float(r["particle_kinetic_energy"]) > 0 for r in rows)
+times = [float(r["time"]) for r in rows]
+assert len(times) == len(set(times)), "a time twice"
+PY
+
+# Outflow: the same box with x open at x_hi (outflow) and a wall at x_lo; the particles drift
+# towards +x and leave through x_hi, none through another face.
+sed -e 's/x_lo = { type = "periodic" }/x_lo = { type = "wall" }/' \
+    -e 's/x_hi = { type = "periodic" }/x_hi = { type = "outflow" }/' box.toml > out.toml
+sed -i -e 's/velocity = \[-0.3, -0.2, -0.1\]/velocity = [0.3, -0.2, 0.0]/' out.toml
+"$TURBID" run out.toml -q --set time.end=0.15 --output outflow >/dev/null 2>errout && pass "outflow case runs" || { fail "outflow run"; cat errout; }
+/usr/bin/python3 - outflow <<'PY' && pass "particles leaving through the outflow are removed and counted" || fail "outflow count"
+import csv, json, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))["particles"]
+f = s["removed_by_face"]
+assert s["removed"] > 20 and f["x_hi"] == s["removed"], s
+assert s["injected"] == s["particles"] + s["removed"], s
+rows = list(csv.DictReader(open(d + "/timeseries.csv")))
+m = float(rows[-1]["particle_mass_removed"])
+# glass, 1.6-2.4 mm: between the mass of that many of the smallest and of the largest
+import math
+lo, hi = [s["removed"] * 2500 * math.pi / 6 * dd ** 3 for dd in (1.6e-3, 2.4e-3)]
+assert lo < m < hi and abs(m - s["removed_mass"]) <= 1e-9 * m, (m, s["removed_mass"], lo, hi)
+PY
+
+# Restart identity with particles (contacts open, injection under way at the split).
+for np in 1 2; do restart_identity $np 40 box.toml -q --set time.end=1 --set output.snapshot_interval=0; done
+
+# Bad input: a clear error naming the key, exit 2, no run folder.
+expect_status 2 "an injector outside the domain is refused" -- "$TURBID" run box.toml --set 'particles.injection.0.max=[0.05,0.012,0.02]' --output bad1
+expect_in_stderr "particles.injection[0].min"
+[ ! -e bad1 ] && pass "nothing written" || fail "bad1 was created"
+expect_status 2 "a coupling the code does not have is refused" -- "$TURBID" check box.toml --set particles.coupling=two_way
+expect_in_stderr "particles.coupling"
+expect_status 2 "a process grid too fine for the particles' halo is refused" -- \
+  $MPIEXEC -n 2 "$TURBID" run box.toml --set 'domain.length=[0.004,0.03,0.02]' --set 'grid.ranks=[2,1]' \
+  --set 'particles.injection.0.max=[0.004,0.012,0.02]' --set 'particles.injection.1.max=[0.004,0.03,0.02]' \
+  --set particles.injection.0.count=5 --output bad2
+expect_in_stderr "grid.ranks"
+[ ! -e bad2 ] && pass "nothing written" || fail "bad2 was created"
+sed 's/^\[particles\]/[dem]/; s/particles\./dem./' box.toml > dem_in_flow.toml
+expect_status 2 "a [dem] table in a flow case is refused" -- "$TURBID" check dem_in_flow.toml
+expect_in_stderr "[particles]"
+# A restart of a case with particles from a checkpoint without them (and the other way) is refused.
+sed '/^\[particles\]/,$d' box.toml > noparticles.toml
+"$TURBID" run noparticles.toml -q --set time.max_steps=5 --output nop >/dev/null 2>&1 || fail "run without particles"
+expect_status 2 "a restart that adds particles is refused" -- "$TURBID" run box.toml -q --set time.max_steps=10 --restart nop/checkpoint
+expect_in_stderr "holds no particles"
+finish
