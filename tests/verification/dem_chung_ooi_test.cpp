@@ -5,9 +5,9 @@
 //   restitution: the rebound speed ratio equals the requested e;
 //   oblique impact in gross sliding (Maw, Barber & Fawcett 1976, large incidence): tangential
 //   impulse = mu x normal impulse, so v_t' = v_t - mu (1 + e) v_n and w' = 5 mu (1 + e) v_n / (2 R).
-// Tolerance 2 % (the figure); with >= 500 steps per contact the time discretisation
-// error of velocity Verlet is ~1e-5, so the numbers below would fail on a wrong formula
-// (a missing factor in E*, R* or m* changes them by >= 10 %).
+// Tolerances sit at 2-10x the error the code achieves (measured values beside each check), so a
+// wrong factor in E*, R* or m* (>= 10 %) fails by orders of magnitude, and so does a
+// discretisation that loses accuracy (dt = t_c/1000: Verlet's peak error is ~1e-6).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,13 +29,13 @@ struct ImpactResult {
 // Two equal spheres approaching head-on at +-v (test 1), or one sphere against a wall (wall =
 // true) at speed v and angle theta from the wall normal (tests 2-4).
 ImpactResult impact(const Material& m, double r, double v, bool wall, double e, double mu, double theta = 0,
-                    bool rigid_wall = true) {
+                    bool rigid_wall = true, DampingLaw damping = RestitutionDamping{}) {
   DemSettings s = free_space(10 * r + 1);
   s.materials = {m};
   s.wall_material = m;
   s.wall_material.rigid = rigid_wall;
   s.particle_props = s.wall_props = {e, mu};
-  s.model.damping = e < 1 ? DampingLaw{RestitutionDamping{}} : DampingLaw{NoDamping{}};
+  s.model.damping = e < 1 ? damping : DampingLaw{NoDamping{}};
   s.model.tangential = mu > 0 ? TangentialLaw{MindlinTangential{}} : TangentialLaw{NoTangential{}};
   s.skin = 0.05 * r;
   if (wall) s.face_is_wall[2] = true;  // floor y = box_lo.y
@@ -86,9 +86,12 @@ ImpactResult impact(const Material& m, double r, double v, bool wall, double e, 
 }
 
 void expect_hertz(const ImpactResult& r, double ms, double rs, double es, double v) {
-  EXPECT_NEAR(r.peak_overlap / hertz_max_overlap(ms, rs, es, v), 1.0, 0.02);
-  EXPECT_NEAR(r.peak_force / hertz_max_force(ms, rs, es, v), 1.0, 0.02);
-  EXPECT_NEAR(r.duration / hertz_contact_time(ms, rs, es, v), 1.0, 0.02);
+  // Peak overlap and force: achieved |error| <= 1.2e-6 (tests 1, 2); 1e-5 leaves 8x.
+  EXPECT_NEAR(r.peak_overlap / hertz_max_overlap(ms, rs, es, v), 1.0, 1e-5);
+  EXPECT_NEAR(r.peak_force / hertz_max_force(ms, rs, es, v), 1.0, 1e-5);
+  // Duration: achieved +5.0e-4 in every case, half a step (dt = t_c/1000) from how the start is
+  // dated; 2e-3 (4x) allows the exit crossing to land one step later.
+  EXPECT_NEAR(r.duration / hertz_contact_time(ms, rs, es, v), 1.0, 2e-3);
 }
 
 // Test 1: elastic normal impact of two identical spheres, R = 10 mm, 10 m/s each (glass and
@@ -114,20 +117,28 @@ TEST(DemChungOoi, Test2_SphereWallNormalElastic) {
 }
 
 // Test 3: normal impact on a wall with damping: restitution achieved vs requested, e = 0.2..1,
-// R = 2.5 mm, v = 3.9 m/s (Al2O3 and cast iron). The calibrated damping must give e exactly
-// (2 %); the closed-form Tsuji alpha is known to deviate for Hertz, which is why it is not the
-// default (its deviation is printed for the record).
+// R = 2.5 mm, v = 3.9 m/s (Al2O3 and cast iron). The calibrated damping must give e to the time
+// discretisation error, which grows with the damping: achieved -1.3e-3 (e = 0.2), -4.2e-4 (0.4),
+// -1.6e-4 (0.6), -5.4e-5 (0.8), 2e-8 (1.0), i.e. ~(1.5-2)e-3 (1 - e)^2; the tolerance
+// 4e-3 (1 - e)^2 + 1e-7 is 2-4x that at every e. The closed-form Tsuji alpha agrees with the
+// calibrated one: the dimensionless rebound it gives is e to 1.1e-6 (e = 0.1-0.95; 5e-6 absolute
+// is 4x), and a DEM impact with the "tsuji" law meets the same tolerance as "restitution".
 TEST(DemChungOoi, Test3_RestitutionAgainstDamping) {
   for (const Material& m : {material(380e9, 0.23, 4000), material(100e9, 0.25, 7000)}) {
     for (double e : {0.2, 0.4, 0.6, 0.8, 1.0}) {
       const ImpactResult res = impact(m, 2.5e-3, 3.9, true, e, 0.0, 0.0, false);
       const double achieved = res.v_after.y / 3.9;
-      EXPECT_NEAR(achieved / e, 1.0, 0.02) << "requested e = " << e << ", E = " << m.youngs_modulus;
+      const double tol = 4e-3 * (1 - e) * (1 - e) + 1e-7;
+      EXPECT_NEAR(achieved / e, 1.0, tol) << "requested e = " << e << ", E = " << m.youngs_modulus;
+      const ImpactResult ts = impact(m, 2.5e-3, 3.9, true, e, 0.0, 0.0, false, TsujiDamping{});
+      EXPECT_NEAR(ts.v_after.y / 3.9 / e, 1.0, tol) << "tsuji, requested e = " << e;
     }
   }
-  for (double e : {0.2, 0.5, 0.8})
-    std::printf("tsuji closed form: requested e = %.2f gives e = %.4f\n", e,
-                hertz_restitution_for_alpha(tsuji_alpha(e)));
+  for (double e : {0.1, 0.2, 0.5, 0.8, 0.95}) {
+    const double et = hertz_restitution_for_alpha(tsuji_alpha(e));
+    std::printf("tsuji closed form: requested e = %.2f gives e = %.7f\n", e, et);
+    EXPECT_NEAR(et, e, 5e-6) << "requested e = " << e;
+  }
 }
 
 // Test 4: oblique impact, Al2O3 sphere R = 2.5 mm at 3.9 m/s, mu = 0.092, e = 0.98, on a
@@ -143,15 +154,17 @@ TEST(DemChungOoi, Test4_ObliqueImpact) {
     const double vn = v * std::cos(th), vt = v * std::sin(th);
     const double vt_expected = vt - mu * (1 + e) * vn;
     const double w_expected = 5 * mu * (1 + e) * vn / (2 * r);
-    EXPECT_NEAR(res.v_after.x / vt_expected, 1.0, 0.02) << deg << " deg";
+    // Achieved: v_t 1.5e-6, v_n 9.3e-7 (1e-5: 7x); the spin 6.8e-6 (50 deg) to 4.2e-5 (80 deg),
+    // growing with the sliding time (1e-4: 2.4x).
+    EXPECT_NEAR(res.v_after.x / vt_expected, 1.0, 1e-5) << deg << " deg";
     // Spin about -z for motion along +x over a floor (contact point below the centre).
-    EXPECT_NEAR(-res.w_after.z / w_expected, 1.0, 0.02) << deg << " deg";
-    EXPECT_NEAR(res.v_after.y / (e * vn), 1.0, 0.02) << deg << " deg";
+    EXPECT_NEAR(-res.w_after.z / w_expected, 1.0, 1e-4) << deg << " deg";
+    EXPECT_NEAR(res.v_after.y / (e * vn), 1.0, 1e-5) << deg << " deg";
   }
   // Stick regime: the problem is linear in the tangential velocity below the Coulomb limit, so
-  // the contact-point tangential restitution must not depend on the angle there (1 vs 2 deg,
-  // 2 %; a history that is not carried or rotated correctly breaks this), and the rebound
-  // cannot gain energy.
+  // the contact-point tangential restitution must not depend on the angle there (1 vs 2 deg:
+  // achieved 1.15e-4, 5e-4 is 4x; a history that is not carried or rotated correctly breaks
+  // this), and the rebound cannot gain energy.
   double et[2] = {0, 0};
   int k = 0;
   for (double deg : {1.0, 2.0}) {
@@ -163,17 +176,18 @@ TEST(DemChungOoi, Test4_ObliqueImpact) {
     const double ke_after = 0.5 * mass * norm2(res.v_after) + 0.5 * inertia * norm2(res.w_after);
     EXPECT_LE(ke_after, 0.5 * mass * v * v);
   }
-  EXPECT_NEAR(et[0] / et[1], 1.0, 0.02);
+  EXPECT_NEAR(et[0] / et[1], 1.0, 5e-4);
   std::printf("contact-point tangential restitution in the stick regime: %.4f\n", et[0]);
   // Angular momentum about the contact point on the floor is conserved by any contact force
-  // acting there: I w_z - m R v_x = -m R v_x0 (1e-6: only the normal force's lever arm
-  // (R - delta) differs during contact, and delta = 0 before and after).
+  // acting there: I w_z - m R v_x = -m R v_x0, to round-off once the contact is over (delta = 0
+  // before and after): achieved <= 2.2e-15; 1e-13 (45x: round-off summed over ~1000 steps, which
+  // another compiler's FMA contraction may change).
   for (double deg : {1.0, 30.0, 60.0}) {
     const double th = deg * std::numbers::pi / 180;
     const ImpactResult res = impact(m, r, v, true, e, mu, th, false);
     const double mass = sphere_mass(r, m.density), inertia = sphere_inertia(r, m.density);
     const double l0 = -mass * r * v * std::sin(th);
-    EXPECT_NEAR((inertia * res.w_after.z - mass * r * res.v_after.x) / l0, 1.0, 1e-6) << deg << " deg";
+    EXPECT_NEAR((inertia * res.w_after.z - mass * r * res.v_after.x) / l0, 1.0, 1e-13) << deg << " deg";
   }
 }
 
