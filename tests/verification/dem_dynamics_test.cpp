@@ -111,8 +111,9 @@ TEST(DemDynamics, HistorySurvivesRebuilds) {
 
 // Linear spring-dashpot alternative: two spheres meeting head-on rebound with exactly e
 // (zeta = -ln e / sqrt(ln^2 e + pi^2) is exact for the linear law) after the damped half period
-// t_c = pi / sqrt(k/m* (1 - zeta^2)); 1 % (dt = t_c/2000, the overlap crossing is resolved
-// to one step).
+// t_c = pi / sqrt(k/m* (1 - zeta^2)); dt = t_c/2000. Restitution: achieved +1.7e-4 (e = 0.3),
+// +2.6e-4 (0.7); 1e-3 is 4x. Contact time: achieved -5.0e-4 for both, one step (the crossings
+// are dated to the step); 1e-3 is 2x, i.e. two steps.
 TEST(DemDynamics, LinearSpringDashpotRestitution) {
   for (double e : {0.3, 0.7}) {
     DemSettings s = free_space(0.1);
@@ -135,8 +136,8 @@ TEST(DemDynamics, LinearSpringDashpotRestitution) {
       if (!touching && t_in >= 0) t_out = dem.time();
     }
     const ParticleStore& p = dem.particles();
-    EXPECT_NEAR(-p.vel[index_of(p, 0)].x / 0.1, e, 0.01 * e);
-    EXPECT_NEAR((t_out - t_in) / tc, 1.0, 0.01);
+    EXPECT_NEAR(-p.vel[index_of(p, 0)].x / 0.1, e, 1e-3 * e);
+    EXPECT_NEAR((t_out - t_in) / tc, 1.0, 1e-3);
   }
 }
 
@@ -176,7 +177,8 @@ TEST(DemDynamics, WallPatchIsBounded) {
 // Elastic, frictionless Hertz spheres (unequal radii) in a box with elastic walls, no
 // gravity: total kinetic energy after ~100 collisions must equal the initial value. The
 // Verlet energy error of one resolved contact (dt = t_c/100) is O((dt/t_c)^2) ~ 1e-4 during
-// contact and returns to ~1e-6 after it; 1e-3 leaves room for overlapping contacts.
+// contact and returns to ~1e-6 after it: achieved -2.6e-7 after 20000 steps (9728 with a
+// contact open); 1e-6 is 4x.
 TEST(DemDynamics, ElasticCollisionsConserveEnergy) {
   DemSettings s;
   s.box_lo = {0, 0, 0};
@@ -211,14 +213,19 @@ TEST(DemDynamics, ElasticCollisionsConserveEnergy) {
   for (int n = 0; n < 20000 && dem.totals().contacts + dem.totals().wall_contacts > 0; ++n) dem.step(s.dt);
   ASSERT_EQ(dem.totals().contacts + dem.totals().wall_contacts, 0);
   EXPECT_GT(contacts_seen, 500);  // collisions did happen (steps with an open contact)
-  EXPECT_NEAR(dem.totals().kinetic_energy / e0, 1.0, 1e-3);
+  EXPECT_NEAR(dem.totals().kinetic_energy / e0, 1.0, 1e-6);
 }
 
 // Spheres poured under gravity with friction settle into a random packing. The solid fraction
 // of the bed interior (away from walls by 3 d, from the floor by 3 d, below the surface by
 // 3 d) must lie between random loose packing (0.555, Onoda & Liniger 1990, PRL 64:2727) and
 // random close packing (0.64, Scott & Kilgour 1969) for mu = 0.5: about 0.58-0.60 in poured
-// DEM packs (Silbert et al. 2002). Soft contacts add their small overlap (<1 %).
+// DEM packs (Silbert et al. 2002). Soft contacts add their small overlap (<1 %). Besides that
+// band, a regression pin: this set-up (seed 99) gives 0.6021. The run is deterministic, but the
+// packing is chaotic, so a different summation order (compiler, -march) gives another packing
+// from the same ensemble: injector seeds 91-103 gave 0.5947-0.6089 (standard deviation 0.0037),
+// so the pin is 0.602 +- 0.012 (about 3 standard deviations). Losing friction fails it (mu = 0
+// gave 0.648, outside the band as well).
 TEST(DemDynamics, SettledPackingSolidFraction) {
   DemSettings s;
   const double d = 2e-3, r = 1e-3;
@@ -275,6 +282,7 @@ TEST(DemDynamics, SettledPackingSolidFraction) {
   std::printf("settled solid fraction %.4f (bed top %.4f m, %zu particles)\n", phi, top, p.n_local);
   EXPECT_GT(phi, 0.555);
   EXPECT_LT(phi, 0.645);
+  EXPECT_NEAR(phi, 0.602, 0.012);
   EXPECT_LT(dem.totals().max_overlap_ratio, 0.05);
 }
 
