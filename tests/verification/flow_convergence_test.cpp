@@ -64,7 +64,8 @@ y_hi = { type = "free_slip" }
 TEST(FlowVerification, TaylorGreenSecondOrder) {
   const double e16 = taylor_green_error(16), e32 = taylor_green_error(32), e64 = taylor_green_error(64);
   const double p1 = observed_order(e16, e32), p2 = observed_order(e32, e64);
-  EXPECT_LT(e64, 2e-3);
+  // Achieved max error 7.26e-5 on 64^2 (1.14e-3, 2.89e-4 on 16^2, 32^2); 2e-4 is 2.8x.
+  EXPECT_LT(e64, 2e-4);
   EXPECT_GT(p1, 1.8) << "errors " << e16 << " " << e32;
   EXPECT_GT(p2, 1.8) << "errors " << e32 << " " << e64;
 }
