@@ -111,10 +111,11 @@ z_hi = { type = "periodic" }
               0.1 - 60 * ws);
   // The front (the c = 1/2 level) after 60 s: 0.1 - 60 w_s = 0.0514 m. The TVD scheme keeps a
   // discontinuity within about two cells and conservation pins its mean position, so one cell
-  // height (1e-3 m, 2 % of the 48.6 mm drop) bounds the position error; the speed from the two
-  // times (a 40 s, 32 mm drop) to 2 %.
+  // height (1e-3 m, 2 % of the 48.6 mm drop) bounds the position error (achieved -2.9e-4 m,
+  // 3.5x). The speed from the two times (a 40 s, 32 mm drop): achieved +3.3e-3 (0.11 mm, a tenth
+  // of a cell); 1e-2 (3x) allows the front's offset in its cell to shift by a third of a cell.
   EXPECT_NEAR(y2, 0.1 - 60.0 * ws, dy);
-  EXPECT_NEAR((y1 - y2) / 40.0 / ws, 1.0, 0.02);
+  EXPECT_NEAR((y1 - y2) / 40.0 / ws, 1.0, 1e-2);
   // Below the front the suspension is untouched (uniform c = 1 settles without change) to
   // round-off, and the bed receives w_s c0 t exactly (the first cell stays at c0).
   EXPECT_NEAR(sim->st.c[0](0, 10, 0), 1.0, 1e-12);
@@ -197,12 +198,13 @@ TEST(SedimentRouseEquilibrium, MatchesRouseProfileAtSecondOrder) {
   // limiter is inactive (smooth, monotone profile), so the error must fall with the grid at an
   // observed order near 2 (accepted > 1.5: measured 1.66 from 32 to 64 cells and 2.07 from 64 to
   // 128; the upwind-biased
-  // face value of the settling flux is limited where the profile curves most) and be below 1 %
-  // on 64 cells (measured 0.12 %).
+  // face value of the settling flux is limited where the profile curves most) and be below
+  // 3e-3 on 64 cells (measured 1.24e-3: 2.4x) and 6e-4 on 128 (measured 2.95e-4: 2x).
   const double e32 = rouse_error(32, 0.5), e64 = rouse_error(64, 0.5), e128 = rouse_error(128, 0.5);
   std::printf("Rouse P = 0.5: max relative error %.3e (32 cells), %.3e (64), %.3e (128); orders %.2f, %.2f\n", e32,
               e64, e128, observed_order(e32, e64), observed_order(e64, e128));
-  EXPECT_LT(e64, 0.01) << "e32 " << e32 << " e64 " << e64;
+  EXPECT_LT(e64, 3e-3) << "e32 " << e32 << " e64 " << e64;
+  EXPECT_LT(e128, 6e-4) << "e128 " << e128;
   EXPECT_GT(observed_order(e32, e64), 1.5) << "e32 " << e32 << " e64 " << e64;
   EXPECT_GT(observed_order(e64, e128), 1.5) << "e64 " << e64 << " e128 " << e128;
 }
