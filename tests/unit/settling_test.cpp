@@ -52,13 +52,18 @@ TEST(SettlingSchillerNaumann, DragCoefficientByHand) {
 }
 
 // In the Stokes limit the correction 0.15 Re^0.687 vanishes: for 1-10 um quartz (Re < 1e-3) the
-// Schiller-Naumann terminal velocity is within 1 % of Stokes (in fact within 0.2 %), and below it.
+// Schiller-Naumann terminal velocity is below Stokes by 1.0e-5 (1 um), 2.9e-4 (5 um), 1.21e-3
+// (10 um); 2.5e-3 is 2x the largest. To first order it is w_Stokes / (1 + 0.15 Re^0.687) with Re
+// from the Stokes velocity: achieved to 1.0e-6 at 10 um (the second-order remainder; 6e-11 and
+// 6e-8 at 1 and 5 um); 5e-6 is 5x.
 TEST(SettlingSchillerNaumann, ReducesToStokesForFineGrains) {
   for (double d : {1e-6, 5e-6, 10e-6}) {
     const double w_sn = settling_velocity(SchillerNaumann{}, quartz(d), water20);
     const double w_st = settling_velocity(Stokes{}, quartz(d), water20);
     EXPECT_LT(w_sn, w_st) << d;
-    EXPECT_NEAR(w_sn / w_st, 1.0, 0.01) << d;
+    EXPECT_NEAR(w_sn / w_st, 1.0, 2.5e-3) << d;
+    const double re = w_st * d / water20.nu();
+    EXPECT_NEAR(w_sn / w_st, 1.0 / (1.0 + 0.15 * std::pow(re, 0.687)), 5e-6) << d;
   }
 }
 
