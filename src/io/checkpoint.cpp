@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/binary_io.hpp"
+
 namespace fs = std::filesystem;
 
 namespace turbid {
@@ -25,46 +27,6 @@ constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '5'};
 constexpr char kMagic04[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '4'};
 constexpr char kMagic03[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
 constexpr char kMagic02[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '2'};
-
-struct Writer {
-  std::ofstream f;
-  template <class T>
-  void put(const T& v) { f.write(reinterpret_cast<const char*>(&v), sizeof v); }
-  template <class Vec>
-  void put_vec(const Vec& v) {
-    put(std::uint64_t(v.size()));
-    f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(typename Vec::value_type)));
-  }
-  void put_str(const std::string& s) {
-    put(std::uint64_t(s.size()));
-    f.write(s.data(), std::streamsize(s.size()));
-  }
-};
-
-struct Reader {
-  std::ifstream f;
-  std::string path;
-  template <class T>
-  T get() {
-    T v{};
-    f.read(reinterpret_cast<char*>(&v), sizeof v);
-    if (!f) throw std::runtime_error("checkpoint " + path + " is truncated");
-    return v;
-  }
-  std::vector<double> get_vec() {
-    const auto n = get<std::uint64_t>();
-    std::vector<double> v(n);
-    f.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(double)));
-    if (!f) throw std::runtime_error("checkpoint " + path + " is truncated");
-    return v;
-  }
-  std::string get_str() {
-    const auto n = get<std::uint64_t>();
-    std::string s(n, '\0');
-    f.read(s.data(), std::streamsize(n));
-    return s;
-  }
-};
 
 std::string wisdom_file(const std::string& dir, int rank) {
   char b[40];
@@ -112,8 +74,9 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
   }
   MPI_Barrier(d.comm);
   {
-    Writer w{std::ofstream(rank_file(tmp, d.rank), std::ios::binary)};
-    w.f.write(kMagic, sizeof kMagic);
+    std::ofstream file(rank_file(tmp, d.rank), std::ios::binary);
+    BinaryWriter w{file};
+    file.write(kMagic, sizeof kMagic);
     w.put(std::int32_t(sim.grid.nx));
     w.put(std::int32_t(sim.grid.ny));
     w.put(std::int32_t(sim.grid.nz));
@@ -153,8 +116,8 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
       w.put(t);
       w.put_str(name);
     }
-    w.f.flush();
-    if (!w.f) throw std::runtime_error("cannot write checkpoint " + rank_file(tmp, d.rank));
+    file.flush();
+    if (!file) throw std::runtime_error("cannot write checkpoint " + rank_file(tmp, d.rank));
   }
   if (sim.particles) {
     std::ofstream pf(particle_file(tmp, d.rank), std::ios::binary);
@@ -180,7 +143,7 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   const Decomp& d = sim.decomp;
   std::string dir = checkpoint_dir;
   if (!fs::exists(rank_file(dir, d.rank)) && fs::exists(dir + ".old")) dir += ".old";
-  Reader r{std::ifstream(rank_file(dir, d.rank), std::ios::binary), rank_file(dir, d.rank)};
+  BinaryReader r{std::ifstream(rank_file(dir, d.rank), std::ios::binary), rank_file(dir, d.rank)};
   if (!r.f) throw std::runtime_error("no checkpoint file " + r.path + " (was it written with " +
                                      std::to_string(d.size) + " ranks?)");
   char magic[8];

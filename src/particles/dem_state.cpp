@@ -11,6 +11,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/binary_io.hpp"
 #include "particles/dem_system.hpp"
 
 namespace turbid {
@@ -19,79 +20,47 @@ namespace {
 
 constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '1'};
 
-template <class T>
-void put(std::ostream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put(o, std::uint64_t(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-
-struct In {
-  std::ifstream f;
-  std::string path;
-  template <class T>
-  T get() {
-    T v{};
-    f.read(reinterpret_cast<char*>(&v), sizeof v);
-    check();
-    return v;
-  }
-  template <class T>
-  void get_vec(std::vector<T>& v) {
-    const auto n = get<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 40) / sizeof(T)) throw std::runtime_error("particle checkpoint " + path + " is corrupt");
-    v.resize(n);
-    f.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    check();
-  }
-  void check() const {
-    if (!f) throw std::runtime_error("particle checkpoint " + path + " is truncated");
-  }
-};
-
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
 }  // namespace
 
 void DemSystem::write_state(std::ostream& o) const {
   o.write(kDemMagic, sizeof kDemMagic);
-  put(o, std::int32_t(part_.size));
-  put(o, t_);
-  put(o, r_max_);
-  for (long v : {steps_, next_id_, injected_, removed_, unplaced_, rebuilds_}) put(o, std::int64_t(v));
-  for (long v : removed_by_face_) put(o, std::int64_t(v));
-  put(o, removed_mass_);
-  put(o, std::uint64_t(injectors_.size()));
+  BinaryWriter w{o};
+  w.put(std::int32_t(part_.size));
+  w.put(t_);
+  w.put(r_max_);
+  for (long v : {steps_, next_id_, injected_, removed_, unplaced_, rebuilds_}) w.put(std::int64_t(v));
+  for (long v : removed_by_face_) w.put(std::int64_t(v));
+  w.put(removed_mass_);
+  w.put(std::uint64_t(injectors_.size()));
   for (const Injector& inj : injectors_) {
     const InjectorState s = inj.state();
-    for (uint64_t w : s.rng) put(o, w);
-    put(o, std::uint8_t(s.done_once));
-    put(o, s.next_batch);
-    put(o, s.owed_number);
-    put(o, s.owed_mass);
+    for (uint64_t word : s.rng) w.put(word);
+    w.put(std::uint8_t(s.done_once));
+    w.put(s.next_batch);
+    w.put(s.owed_number);
+    w.put(s.owed_mass);
   }
-  put(o, std::uint64_t(p_.n_local));
-  p_.for_each_array([&o](const auto& v) { put_vec(o, v); });
-  put_vec(o, pairs_.offset);
-  put_vec(o, pairs_.partner);
-  put_vec(o, pairs_.history);
-  put_vec(o, pairs_.touching);
-  put_vec(o, wall_list_.particle);
-  put_vec(o, wall_list_.wall);
-  put_vec(o, wall_list_.history);
+  w.put(std::uint64_t(p_.n_local));
+  p_.for_each_array([&w](const auto& v) { w.put_vec(v); });
+  w.put_vec(pairs_.offset);
+  w.put_vec(pairs_.partner);
+  w.put_vec(pairs_.history);
+  w.put_vec(pairs_.touching);
+  w.put_vec(wall_list_.particle);
+  w.put_vec(wall_list_.wall);
+  w.put_vec(wall_list_.history);
   for (size_t k = 0; k < 4; ++k) {
-    put_vec(o, ghosts_.send[k]);
-    put(o, ghosts_.shift[k]);
-    put(o, std::uint64_t(ghosts_.recv_start[k]));
-    put(o, std::uint64_t(ghosts_.recv_count[k]));
+    w.put_vec(ghosts_.send[k]);
+    w.put(ghosts_.shift[k]);
+    w.put(std::uint64_t(ghosts_.recv_start[k]));
+    w.put(std::uint64_t(ghosts_.recv_count[k]));
   }
-  for (bool b : {lists_valid_, forces_valid_, rebuild_due_}) put(o, std::uint8_t(b));
-  put(o, std::uint64_t(stats_.particle_contacts));
-  put(o, std::uint64_t(stats_.wall_contacts));
-  put(o, stats_.max_overlap_ratio);
+  for (bool b : {lists_valid_, forces_valid_, rebuild_due_}) w.put(std::uint8_t(b));
+  w.put(std::uint64_t(stats_.particle_contacts));
+  w.put(std::uint64_t(stats_.wall_contacts));
+  w.put(stats_.max_overlap_ratio);
   // The open contacts of the locals, seen from each of them (a pair of locals twice).
   std::vector<ContactRecord> rec;
   if (lists_valid_) {
@@ -107,7 +76,7 @@ void DemSystem::write_state(std::ostream& o) const {
       if (nonzero(wall_list_.history[e]))
         rec.push_back({p_.id[wall_list_.particle[e]], wall_partner_id(wall_list_.wall[e]), wall_list_.history[e]});
   }
-  put_vec(o, rec);
+  w.put_vec(rec);
 }
 
 void DemSystem::read_state(const std::vector<std::string>& files) {
@@ -122,7 +91,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
   for (size_t fi = 0; fi < files.size(); ++fi) {
     // On the rank count of the checkpoint a rank reads its own file only.
     if (same_layout && fi != static_cast<size_t>(part_.rank)) continue;
-    In in{std::ifstream(files[fi], std::ios::binary), files[fi]};
+    BinaryReader in{std::ifstream(files[fi], std::ios::binary), files[fi], "particle checkpoint"};
     if (!in.f) throw std::runtime_error("no particle checkpoint file " + files[fi]);
     char magic[8];
     in.f.read(magic, sizeof magic);
@@ -162,7 +131,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     }
     ParticleStore q;
     const size_t n_local = in.get<std::uint64_t>();
-    q.for_each_array([&in](auto& v) { in.get_vec(v); });
+    q.for_each_array([&in](auto& v) { in.read_into(v); });
     const size_t n_total = q.id.size();
     bool sizes_ok = n_local <= n_total;
     q.for_each_array([&](const auto& v) { sizes_ok = sizes_ok && v.size() == n_total; });
@@ -171,15 +140,15 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     PairList pairs;
     WallList walls;
     GhostPlan ghosts;
-    in.get_vec(pairs.offset);
-    in.get_vec(pairs.partner);
-    in.get_vec(pairs.history);
-    in.get_vec(pairs.touching);
-    in.get_vec(walls.particle);
-    in.get_vec(walls.wall);
-    in.get_vec(walls.history);
+    in.read_into(pairs.offset);
+    in.read_into(pairs.partner);
+    in.read_into(pairs.history);
+    in.read_into(pairs.touching);
+    in.read_into(walls.particle);
+    in.read_into(walls.wall);
+    in.read_into(walls.history);
     for (size_t k = 0; k < 4; ++k) {
-      in.get_vec(ghosts.send[k]);
+      in.read_into(ghosts.send[k]);
       ghosts.shift[k] = in.get<Vec3>();
       ghosts.recv_start[k] = in.get<std::uint64_t>();
       ghosts.recv_count[k] = in.get<std::uint64_t>();
@@ -191,7 +160,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     stats.wall_contacts = in.get<std::uint64_t>();
     stats.max_overlap_ratio = in.get<double>();
     std::vector<ContactRecord> rec;
-    in.get_vec(rec);
+    in.read_into(rec);
     for (size_t i = 0; i < n_total; ++i) r_max_ = std::max(r_max_, q.radius[i]);
     if (same_layout) {
       // Exactly the state this rank had: the run continues as if never stopped.

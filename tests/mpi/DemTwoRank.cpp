@@ -15,6 +15,7 @@
 #include <map>
 
 #include "particles/dem_system.hpp"
+#include "support/particle_gather.hpp"
 
 namespace turbid {
 namespace {
@@ -44,25 +45,6 @@ InjectorSpec injector() {
   return j;
 }
 
-std::map<int64_t, Vec3> gather(const DemSystem& dem, MPI_Comm comm) {
-  const ParticleStore& p = dem.particles();
-  std::vector<double> mine;
-  for (size_t i = 0; i < p.n_local; ++i) mine.insert(mine.end(), {double(p.id[i]), p.pos[i].x, p.pos[i].y, p.pos[i].z});
-  int n = static_cast<int>(mine.size()), size = 1;
-  MPI_Comm_size(comm, &size);
-  std::vector<int> counts(static_cast<size_t>(size)), displs(static_cast<size_t>(size));
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r) {
-    displs[static_cast<size_t>(r)] = total;
-    total += counts[static_cast<size_t>(r)];
-  }
-  std::vector<double> all(static_cast<size_t>(total));
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  std::map<int64_t, Vec3> out;
-  for (size_t k = 0; k < all.size(); k += 4) out[std::llround(all[k])] = {all[k + 1], all[k + 2], all[k + 3]};
-  return out;
-}
 
 TEST(DemTwoRank, MatchesOneRank) {
   int size = 0;
@@ -75,7 +57,7 @@ TEST(DemTwoRank, MatchesOneRank) {
   par.initialize();
   ser.initialize();
   long crossed = 0;
-  const auto start = gather(par, MPI_COMM_WORLD);
+  const auto start = testing::gather_positions(par);
   for (int n = 0; n < 800; ++n) {
     par.step(2e-5);
     ser.step(2e-5);
@@ -86,7 +68,7 @@ TEST(DemTwoRank, MatchesOneRank) {
   EXPECT_EQ(tp.wall_contacts, ts.wall_contacts);
   EXPECT_GT(tp.contacts, 50);  // a real test of contacts and history across the border
   EXPECT_NEAR(tp.kinetic_energy / ts.kinetic_energy, 1.0, 1e-9);
-  const auto a = gather(par, MPI_COMM_WORLD), b = gather(ser, MPI_COMM_SELF);
+  const auto a = testing::gather_positions(par), b = testing::gather_positions(ser);
   ASSERT_EQ(a.size(), b.size());
   double worst = 0;
   for (const auto& [id, x] : a) {

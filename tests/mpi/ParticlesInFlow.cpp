@@ -15,6 +15,7 @@
 
 #include "coupling/particles_setup.hpp"
 #include "solver/simulation.hpp"
+#include "support/particle_gather.hpp"
 
 namespace turbid {
 namespace {
@@ -83,33 +84,6 @@ Run make_run(const std::string& ranks, MPI_Comm comm, const std::string& side) {
   return r;
 }
 
-// Every particle's position by id, on every rank; positions wrapped into the box.
-std::map<int64_t, Vec3> gather(const DemSystem& dem) {
-  const ParticleStore& p = dem.particles();
-  const MPI_Comm comm = dem.partition().comm;
-  std::vector<double> mine;
-  const Vec3 l = dem.settings().box_hi - dem.settings().box_lo;
-  for (size_t i = 0; i < p.n_local; ++i) {
-    Vec3 x = p.pos[i];
-    x.x -= l.x * std::floor(x.x / l.x);
-    x.z -= l.z * std::floor(x.z / l.z);
-    mine.insert(mine.end(), {double(p.id[i]), x.x, x.y, x.z});
-  }
-  int n = static_cast<int>(mine.size()), size = 1;
-  MPI_Comm_size(comm, &size);
-  std::vector<int> counts(static_cast<size_t>(size)), displs(static_cast<size_t>(size));
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r) {
-    displs[static_cast<size_t>(r)] = total;
-    total += counts[static_cast<size_t>(r)];
-  }
-  std::vector<double> all(static_cast<size_t>(total));
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  std::map<int64_t, Vec3> out;
-  for (size_t k = 0; k < all.size(); k += 4) out[std::llround(all[k])] = {all[k + 1], all[k + 2], all[k + 3]};
-  return out;
-}
 
 void compare_layouts(const std::string& ranks, int px, int pz, const std::string& side = "periodic") {
   int size = 0, rank = 0;
@@ -142,7 +116,7 @@ void compare_layouts(const std::string& ranks, int px, int pz, const std::string
   EXPECT_EQ(tp.particles, ts.particles);
   EXPECT_EQ(tp.contacts, ts.contacts);
   EXPECT_EQ(tp.wall_contacts, ts.wall_contacts);
-  const auto a = gather(*par.dem), b = gather(*ser.dem);
+  const auto a = testing::gather_positions(*par.dem, true), b = testing::gather_positions(*ser.dem, true);
   ASSERT_EQ(a.size(), b.size());
   double worst = 0;
   for (const auto& [id, x] : a) {
