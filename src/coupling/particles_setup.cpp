@@ -22,8 +22,6 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   }
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
-  s.px = c.px;
-  s.pz = c.pz;
   fp.coupling = d.choice("coupling", "none", {"none"});
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
