@@ -1,5 +1,6 @@
 // turbid command line:
-//   turbid run CASE.toml [--set key=value ...] [--output DIR] [--overwrite] [--restart DIR/checkpoint]
+//   turbid run CASE.toml [--set key=value ...] [--output DIR] [--overwrite] [--restart RUN [--allow-changes]]
+//   turbid run --restart RUN [--set key=value ...]   continue a run with its own stored configuration
 //   turbid check CASE.toml [--set key=value ...]     validate and print the resolved configuration
 //   turbid --version
 // Exit status: 0 success, 1 runtime failure, 2 bad input, 4 blow-up, 128+N interrupted by signal N.
@@ -19,6 +20,7 @@
 #include "coupling/particles_setup.hpp"
 #include "core/config_reader.hpp"
 #include "core/fp_mode.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_dir.hpp"
 #if __has_include("particles/dem_run.hpp")
 #include "particles/dem_run.hpp"
@@ -38,6 +40,32 @@ toml::table load(const turbid::RunOptions& opt) {
   toml::table doc = turbid::parse_case_file(opt.case_path);
   for (const std::string& s : opt.overrides) turbid::apply_override(doc, s);
   return doc;
+}
+
+// --restart RUN (a run folder) stands for RUN/checkpoint; without a case file the case is the
+// checkpoint's own resolved configuration (checkpoint/case.toml).
+turbid::RunOptions resolve_restart(turbid::RunOptions opt) {
+  namespace fs = std::filesystem;
+  if (opt.restart.empty()) {
+    if (opt.case_path.empty())
+      throw turbid::ConfigError("run: give a case file (cases/NAME/case.toml), or --restart RUN to continue a run");
+    return opt;
+  }
+  fs::path r = fs::path(opt.restart).lexically_normal();
+  if (!r.has_filename()) r = r.parent_path();  // RUN/ (a shell completes it so)
+  if (fs::is_directory(r / "checkpoint") || fs::is_directory(r / "checkpoint.old")) opt.restart = (r / "checkpoint").string();
+  if (opt.case_path.empty()) {
+    if (!fs::is_directory(opt.restart) && !fs::is_directory(opt.restart + ".old"))
+      throw turbid::ConfigError("--restart " + opt.restart + ": no such run or checkpoint folder");
+    const std::string stored = turbid::checkpoint_case_file(opt.restart);
+    if (stored.empty())
+      throw turbid::ConfigError("--restart " + opt.restart +
+                                ": the checkpoint holds no case.toml (written by an older turbid): give the case file "
+                                "and the run's --set overrides");
+    opt.case_path = stored;
+    opt.original_case = turbid::checkpoint_origin(opt.restart, "case");
+  }
+  return opt;
 }
 
 [[maybe_unused]] bool dem_only(const toml::table& doc) {
@@ -70,7 +98,8 @@ int check(const turbid::RunOptions& opt, int rank) {
   return 0;
 }
 
-int run(const turbid::RunOptions& opt, MPI_Comm comm, const std::string& program) {
+int run(const turbid::RunOptions& given, MPI_Comm comm, const std::string& program) {
+  const turbid::RunOptions opt = resolve_restart(given);
   toml::table doc = load(opt);
 #ifdef TURBID_HAS_DEM
   if (dem_only(doc)) {
@@ -117,11 +146,13 @@ int main(int argc, char** argv) {
   turbid::RunOptions opt;
   opt.command_line.assign(argv, argv + argc);
   auto* run_cmd = app.add_subcommand("run", "run a case");
-  run_cmd->add_option("case", opt.case_path, "case file (cases/NAME/case.toml)")->required();
+  run_cmd->add_option("case", opt.case_path, "case file (cases/NAME/case.toml); optional with --restart");
   run_cmd->add_option("--set", opt.overrides, "override a key, e.g. --set time.end=5 --set grid.cells=[64,32,1]");
   run_cmd->add_option("-o,--output", opt.output_dir, "output folder (default runs/CASE, or runs/CASE-N if taken)");
   run_cmd->add_flag("--overwrite", opt.overwrite, "allow writing into an existing, non-empty output folder");
-  run_cmd->add_option("--restart", opt.restart, "continue from a checkpoint folder (RUN/checkpoint)");
+  run_cmd->add_option("--restart", opt.restart, "continue a run (its folder RUN, or RUN/checkpoint)");
+  run_cmd->add_flag("--allow-changes", opt.allow_changes,
+                    "let a restart change keys of the physics or the grid (with --set or another case file)");
   run_cmd->add_flag("-q,--quiet", opt.quiet, "no progress output");
   auto* check_cmd = app.add_subcommand("check", "validate a case and print the resolved configuration");
   check_cmd->add_option("case", opt.case_path, "case file")->required();

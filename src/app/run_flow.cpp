@@ -174,13 +174,53 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
-// The command that continues a run from its checkpoint: a restart re-reads the case file, so it
-// needs every --set of the run, and the same rank count (one checkpoint file per rank).
+// The command that continues a run from its checkpoint: the case file with every --set of the run
+// (--restart RUN alone would do too), on the same rank count (one checkpoint file per rank).
 std::string restart_command(const RunOptions& opt, const std::string& program, int ranks, const std::string& dir) {
   std::string cmd = ranks > 1 ? "mpiexec -n " + std::to_string(ranks) + " " : "";
-  cmd += shell_word(program) + " run " + shell_word(opt.case_path);
+  cmd += shell_word(program) + " run";
+  if (opt.original_case.empty()) cmd += " " + shell_word(opt.case_path);  // else: the checkpoint's own case
   for (const std::string& s : opt.overrides) cmd += " --set " + shell_word(s);
   return cmd + " --restart " + shell_word(dir + "/checkpoint");
+}
+
+// Keys a restart may change freely: how long and how the run is stepped, output and diagnostics,
+// the process grid (a checkpoint that does not fit it is refused on its own).
+bool restart_may_change(const std::string& key) {
+  for (const char* free : {"time.", "output.", "diagnostics.", "grid.ranks", "grid.sweep_cache_kib"})
+    if (key.rfind(free, 0) == 0) return true;
+  return false;
+}
+
+// The keys of the physics and the grid in which the resolved configuration `now` differs from
+// the one stored with the checkpoint: refused (ConfigError naming the first) unless allowed.
+void check_restart_changes(const toml::table& now, const RunOptions& opt, const Log& log) {
+  const std::string stored_file = checkpoint_case_file(opt.restart);
+  if (stored_file.empty()) return;  // an older checkpoint: nothing to compare with
+  const auto before = flatten_toml(parse_case_file(stored_file)), after = flatten_toml(now);
+  std::vector<std::string> changed;
+  auto value = [](const std::map<std::string, std::string>& m, const std::string& k) {
+    const auto it = m.find(k);
+    return it == m.end() ? std::string("(absent)") : it->second;
+  };
+  for (const auto& m : {before, after})
+    for (const auto& [k, v] : m)
+      if (!restart_may_change(k) && value(before, k) != value(after, k) &&
+          std::find(changed.begin(), changed.end(), k) == changed.end())
+        changed.push_back(k);
+  if (changed.empty()) return;
+  if (opt.allow_changes) {
+    for (const std::string& k : changed)
+      log.warn("the restart changes %s: %s in the checkpoint's run, %s now (--allow-changes)\n", k.c_str(),
+               value(before, k).c_str(), value(after, k).c_str());
+    return;
+  }
+  std::string also;
+  for (size_t q = 1; q < changed.size(); ++q) also += (q > 1 ? ", " : "") + changed[q];
+  throw ConfigError("key '" + changed[0] + "': " + value(after, changed[0]) + " here, " + value(before, changed[0]) +
+                    " in the run the checkpoint comes from" + (also.empty() ? "" : " (also changed: " + also + ")") +
+                    "; a restart continues that run: give its --set overrides (or --restart RUN alone, which takes "
+                    "the run's own configuration), or --allow-changes to change it");
 }
 
 }  // namespace
@@ -197,6 +237,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   if (cfg.particles) particle_case = read_flow_particles(doc, cfg);
   check_process_grid(cfg, size_of(comm), particle_case ? &*particle_case : nullptr);
   const bool restarted = !opt.restart.empty();
+  if (restarted) check_restart_changes(doc, opt, log);
   RunOptions out_opt = opt;
   if (restarted) {
     std::string missing;
@@ -244,8 +285,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
     if (first < size)
       throw ConfigError("--restart " + opt.restart + ": " + broadcast_string(error, comm, first) +
-                        " (a restart re-reads the case file: give it the --set overrides and the rank count of the "
-                        "original run)");
+                        " (continue with --restart RUN alone, or give the case file the run's --set overrides, on "
+                        "the rank count of the original run)");
     dir = open_run_dir(out_opt, comm, rank);
   }
   // The first part's resolved configuration stays config.resolved.toml; each restart adds
@@ -263,6 +304,9 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   const std::time_t start_time = std::time(nullptr);
   char start_utc[32];
   std::strftime(start_utc, sizeof start_utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&start_time));
+  prog.resolved_config = to_toml_string(doc);
+  prog.origin = "case=" + (opt.original_case.empty() ? opt.case_path : opt.original_case) + "\nversion=" +
+                TURBID_VERSION + "\nrevision=" + TURBID_GIT_REVISION + "\ncommand=" + command_line + "\n";
   if (!log.open_file(dir + "/run.log", restarted)) log.warn("cannot write %s/run.log\n", dir.c_str());
   if (log.file)
     std::fprintf(log.file.get(), "# %s: turbid %s (revision %s), %d rank(s): %s\n", start_utc, TURBID_VERSION,
@@ -490,7 +534,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
 
   // ---- summary
   JsonObject js;
-  js.add("case", case_name(opt.case_path));
+  js.add("case", case_name(opt.original_case.empty() ? opt.case_path : opt.original_case));
   js.add("version", std::string(TURBID_VERSION));
   js.add("git_revision", std::string(TURBID_GIT_REVISION));
   js.add("command_line", command_line);

@@ -272,4 +272,26 @@ std::string to_toml_string(const toml::table& t) {
   return s.str();
 }
 
+namespace {
+void flatten_into(const toml::node& n, const std::string& path, std::map<std::string, std::string>& out) {
+  if (const toml::table* t = n.as_table()) {
+    for (const auto& [k, v] : *t) flatten_into(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), out);
+    return;
+  }
+  if (const toml::array* a = n.as_array(); a && a->is_array_of_tables()) {
+    for (size_t i = 0; i < a->size(); ++i) flatten_into(*a->get(i), path + "." + std::to_string(i), out);
+    return;
+  }
+  std::ostringstream s;
+  n.visit([&s](const auto& v) { s << v; });
+  out[path] = s.str();
+}
+}  // namespace
+
+std::map<std::string, std::string> flatten_toml(const toml::table& t) {
+  std::map<std::string, std::string> out;
+  flatten_into(t, "", out);
+  return out;
+}
+
 }  // namespace turbid

@@ -8,6 +8,7 @@
 // ConfigError (the CLI turns it into exit status 2).
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -83,5 +84,9 @@ void apply_override(toml::table& root, std::string_view assignment);
 toml::table parse_case_file(const std::string& path);
 
 std::string to_toml_string(const toml::table& t);
+
+// Every value of a document by its dotted path (arrays of tables by index: scalars.0.name), as
+// TOML text; for comparing two resolved configurations key by key.
+std::map<std::string, std::string> flatten_toml(const toml::table& t);
 
 }  // namespace turbid

@@ -128,6 +128,10 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.
   fftw_export_wisdom_to_filename(wisdom_file(tmp, d.rank).c_str());
+  if (d.rank == 0 && !prog.resolved_config.empty()) {
+    std::ofstream(tmp + "/case.toml") << prog.resolved_config;
+    std::ofstream(tmp + "/origin.txt") << prog.origin;
+  }
   MPI_Barrier(d.comm);
   if (d.rank == 0) {
     // Swap: the last good checkpoint survives as checkpoint.old until the new one is in place.
@@ -231,6 +235,21 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   if (!sim.particles && !pfiles.empty())
     throw std::runtime_error("the checkpoint holds particles, and the case has no [particles] section");
   if (sim.particles) sim.particles->dem->read_state(pfiles);
+}
+
+std::string checkpoint_case_file(const std::string& checkpoint_dir) {
+  for (const std::string& dir : {checkpoint_dir, checkpoint_dir + ".old"})
+    if (fs::exists(dir + "/case.toml")) return dir + "/case.toml";
+  return "";
+}
+
+std::string checkpoint_origin(const std::string& checkpoint_dir, const std::string& key) {
+  const std::string file = checkpoint_case_file(checkpoint_dir);
+  if (file.empty()) return "";
+  std::ifstream in(fs::path(file).parent_path() / "origin.txt");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + "=", 0) == 0) return line.substr(key.size() + 1);
+  return "";
 }
 
 bool import_fft_plans(const std::string& checkpoint_dir, int rank) {

@@ -25,7 +25,16 @@ struct RunProgress {
   // rank): the budget's "initial". Format 04 on; empty after reading an older checkpoint.
   std::vector<double> initial_inventory;
   std::vector<std::pair<double, std::string>> particle_snapshot_files;  // particles.pvd (rank 0)
+  // Written by rank 0 as text beside the binary files (not part of them): the run's resolved
+  // configuration (checkpoint/case.toml), which `turbid run --restart RUN` alone continues, and
+  // where it came from (checkpoint/origin.txt: case, version, revision, command line).
+  std::string resolved_config, origin;
 };
+
+// The resolved configuration and origin stored with a checkpoint folder (or its .old), empty
+// when the checkpoint has none (written before they were stored).
+std::string checkpoint_case_file(const std::string& checkpoint_dir);
+std::string checkpoint_origin(const std::string& checkpoint_dir, const std::string& key);
 
 void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std::string& run_dir);
 

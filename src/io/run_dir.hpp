@@ -13,6 +13,8 @@ struct RunOptions {
   bool overwrite = false;     // allow an existing output folder
   bool quiet = false;
   std::vector<std::string> command_line;  // argv, for run.log and summary.json
+  bool allow_changes = false;  // a restart may change keys of the physics and the grid
+  std::string original_case;   // the case file of the run a restart continues (its name, messages)
 };
 
 // Name of the case: the folder holding case.toml, or the file stem.

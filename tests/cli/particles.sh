@@ -115,5 +115,8 @@ expect_in_stderr "[particles]"
 sed '/^\[particles\]/,$d' box.toml > noparticles.toml
 "$TURBID" run noparticles.toml -q --set time.max_steps=5 --output nop >/dev/null 2>&1 || fail "run without particles"
 expect_status 2 "a restart that adds particles is refused" -- "$TURBID" run box.toml -q --set time.max_steps=10 --restart nop/checkpoint
+expect_in_stderr "key 'particles."
+expect_status 2 "also with --allow-changes (the checkpoint has none)" -- "$TURBID" run box.toml -q --set time.max_steps=10 \
+  --restart nop/checkpoint --allow-changes
 expect_in_stderr "holds no particles"
 finish

@@ -1,7 +1,7 @@
 # A restart or rank layout that cannot work is bad input: exit status 2, a message that says why,
 # and nothing written: no new folder, and an existing run's files untouched (a restart re-reads
-# the case file, so one without the run's --set grid.cells used to fail only after it had
-# rewritten the run's config.resolved.toml). The interrupt hint is a command that continues the
+# the case file, so one without the run's --set grid.cells must fail before it touches the
+# run's config.resolved.toml). The interrupt hint is a command that continues the
 # run: its --set overrides, and mpiexec -n 2 on two ranks. Input messages say where a key came
 # from (--set or the case file), and a folder given as the case is named as such.
 source "$(dirname "$0")/common.inc"
@@ -21,7 +21,8 @@ expect_in_stderr "no such checkpoint folder"
 
 expect_status 2 "restart without the run's grid override" -- "$TURBID" run "$CASE" --set output.plots=false -q \
   --set time.max_steps=8 --restart base/checkpoint
-expect_in_stderr "differs from the case grid"
+expect_in_stderr "key 'domain.length'"
+expect_in_stderr "also changed: grid.cells"
 expect_in_stderr "--set overrides"
 sums base | cmp -s - base.sums && pass "refused restart left the run folder untouched" \
   || fail "refused restart modified the run folder"
