@@ -211,6 +211,97 @@ void exchange_halo(const Decomp& d, Field& f) {
 void exchange_halo_x(const Decomp& d, Field& f) { exchange_dir(d, f, 0); }
 void exchange_halo_z(const Decomp& d, Field& f) { exchange_dir(d, f, 1); }
 
+namespace {
+
+void reverse_sum_z(const Decomp& d, Field& f) {
+  const int ng = f.ng, n = f.nz;
+  const std::size_t plane = std::size_t(f.sz);
+  auto plane_at = [&](int k) { return f.data() + std::size_t(k + ng) * plane; };
+  auto add_into = [&](double* to, const double* from) {
+    for (std::size_t q = 0; q < plane; ++q) to[q] += from[q];
+  };
+  if (d.pz == 1 && d.periodic_z) {
+    for (int g = 1; g <= ng; ++g) {
+      add_into(plane_at(((-g) % n + n) % n), plane_at(-g));
+      add_into(plane_at((n - 1 + g) % n), plane_at(n - 1 + g));
+      std::fill_n(plane_at(-g), plane, 0.0);
+      std::fill_n(plane_at(n - 1 + g), plane, 0.0);
+    }
+    return;
+  }
+  if (d.south == MPI_PROC_NULL && d.north == MPI_PROC_NULL) return;
+  const int count = int(ng * plane);
+  std::vector<double> from_north(static_cast<std::size_t>(count)), from_south(static_cast<std::size_t>(count));
+  MPI_Request req[4];
+  // The neighbour's ghosts next to this rank: the north's low ghosts are this rank's top planes.
+  MPI_Irecv(from_north.data(), count, MPI_DOUBLE, d.north, 31, d.comm, &req[0]);
+  MPI_Irecv(from_south.data(), count, MPI_DOUBLE, d.south, 41, d.comm, &req[1]);
+  MPI_Isend(plane_at(-ng), count, MPI_DOUBLE, d.south, 31, d.comm, &req[2]);
+  MPI_Isend(plane_at(n), count, MPI_DOUBLE, d.north, 41, d.comm, &req[3]);
+  MPI_Waitall(4, req, MPI_STATUSES_IGNORE);
+  if (d.south != MPI_PROC_NULL) std::fill_n(plane_at(-ng), std::size_t(count), 0.0);
+  if (d.north != MPI_PROC_NULL) std::fill_n(plane_at(n), std::size_t(count), 0.0);
+  if (d.north != MPI_PROC_NULL)
+    for (int g = 0; g < ng; ++g) add_into(plane_at(n - ng + g), from_north.data() + std::size_t(g) * plane);
+  if (d.south != MPI_PROC_NULL)
+    for (int g = 0; g < ng; ++g) add_into(plane_at(g), from_south.data() + std::size_t(g) * plane);
+}
+
+void reverse_sum_x(const Decomp& d, Field& f) {
+  const int ng = f.ng, n = f.nx;
+  const int jlo = -ng, jhi = f.ny + ng;
+  if (d.px == 1 && d.periodic_x) {
+    for (int k = -ng; k < f.nz + ng; ++k)
+      for (int j = jlo; j < jhi; ++j) {
+        double* row = &f(0, j, k);
+        for (int g = 1; g <= ng; ++g) {
+          row[((-g) % n + n) % n] += row[-g];
+          row[(n - 1 + g) % n] += row[n - 1 + g];
+          row[-g] = row[n - 1 + g] = 0.0;
+        }
+      }
+    return;
+  }
+  if (d.west == MPI_PROC_NULL && d.east == MPI_PROC_NULL) return;
+  const std::size_t slab = std::size_t(ng) * (jhi - jlo) * (f.nz + 2 * ng);
+  std::vector<double> send_lo(slab), send_hi(slab), recv_lo(slab), recv_hi(slab);
+  auto pack = [&](double* b, int m0) {
+    for (int k = -ng; k < f.nz + ng; ++k)
+      for (int j = jlo; j < jhi; ++j) {
+        double* row = &f(m0, j, k);
+        for (int m = 0; m < ng; ++m) {
+          *b++ = row[m];
+          row[m] = 0.0;
+        }
+      }
+  };
+  auto add = [&](const double* b, int m0) {
+    for (int k = -ng; k < f.nz + ng; ++k)
+      for (int j = jlo; j < jhi; ++j) {
+        double* row = &f(m0, j, k);
+        for (int m = 0; m < ng; ++m) row[m] += *b++;
+      }
+  };
+  // Ghosts on a physical face (no neighbour) stay: only the sent ones are zeroed.
+  if (d.west != MPI_PROC_NULL) pack(send_lo.data(), -ng);
+  if (d.east != MPI_PROC_NULL) pack(send_hi.data(), n);
+  MPI_Request req[4];
+  MPI_Irecv(recv_hi.data(), int(slab), MPI_DOUBLE, d.east, 30, d.comm, &req[0]);
+  MPI_Irecv(recv_lo.data(), int(slab), MPI_DOUBLE, d.west, 40, d.comm, &req[1]);
+  MPI_Isend(send_lo.data(), int(slab), MPI_DOUBLE, d.west, 30, d.comm, &req[2]);
+  MPI_Isend(send_hi.data(), int(slab), MPI_DOUBLE, d.east, 40, d.comm, &req[3]);
+  MPI_Waitall(4, req, MPI_STATUSES_IGNORE);
+  if (d.east != MPI_PROC_NULL) add(recv_hi.data(), n - ng);
+  if (d.west != MPI_PROC_NULL) add(recv_lo.data(), 0);
+}
+
+}  // namespace
+
+void reverse_halo_sum(const Decomp& d, Field& f) {
+  reverse_sum_z(d, f);
+  reverse_sum_x(d, f);
+}
+
 double global_sum(const Decomp& d, double v) {
   double r = 0;
   MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, d.comm);

@@ -60,6 +60,15 @@ void exchange_halo(const Decomp& d, Field& f);
 void exchange_halo_x(const Decomp& d, Field& f);
 void exchange_halo_z(const Decomp& d, Field& f);
 
+// The adjoint of exchange_halo: what lies in the ghost layers of f (a particle's contribution
+// deposited near a rank face or a periodic face) is added onto the interior cells those ghosts
+// stand for, on the neighbouring rank or, along a periodic axis one rank spans, on this one; the
+// ghosts so emptied are zeroed. z first (whole planes, x ghosts included, so corner deposits
+// travel on), then x (all planes, so that what lies beyond a z wall reaches the rank owning its
+// x column). Ghosts beyond a physical boundary stay on the rank owning the cells they extend, for
+// the caller to fold or drop. y ghosts travel with their column and are not folded.
+void reverse_halo_sum(const Decomp& d, Field& f);
+
 // Global reductions.
 double global_sum(const Decomp& d, double v);
 double global_max(const Decomp& d, double v);
