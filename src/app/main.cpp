@@ -167,8 +167,10 @@ int main(int argc, char** argv) {
     if (status != 0) status = 2;
   } catch (const turbid::ConfigError& e) {
     const std::string from = override_of(e.what(), opt.overrides);
-    if (rank == 0)
-      std::fprintf(stderr, "error: %s: %s\n", from.empty() ? opt.case_path.c_str() : ("--set " + from).c_str(), e.what());
+    const std::string where = !from.empty()            ? "--set " + from
+                              : !opt.case_path.empty() ? opt.case_path
+                                                       : "--restart " + opt.restart;
+    if (rank == 0) std::fprintf(stderr, "error: %s: %s\n", where.c_str(), e.what());
     status = 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error (rank %d): %s\n", rank, e.what());

@@ -143,65 +143,61 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
   MPI_Barrier(d.comm);
 }
 
-void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& checkpoint_dir) {
-  const Decomp& d = sim.decomp;
-  std::string dir = checkpoint_dir;
-  if (!fs::exists(rank_file(dir, d.rank)) && fs::exists(dir + ".old")) dir += ".old";
-  BinaryReader r{std::ifstream(rank_file(dir, d.rank), std::ios::binary), rank_file(dir, d.rank)};
-  if (!r.f) throw std::runtime_error("no checkpoint file " + r.path + " (was it written with " +
-                                     std::to_string(d.size) + " ranks?)");
+namespace {
+
+// One rank's file, whole.
+struct RankFile {
+  int nx = 0, ny = 0, nz = 0, size = 0, rank = 0, px = 0, pz = 0, ns = 0;
+  bool v02 = false, v03 = false, v04 = false;
+  double time = 0, dt = 0;
+  long step = 0;
+  std::vector<ScalarBudget> budget;
+  std::vector<std::vector<double>> deposit, outflow, fields;
+  RunProgress prog;
+};
+
+// Reads the header only (header_only) or the whole file; n_fields: the fields the case has.
+RankFile read_rank_file(const std::string& path, const Grid& g, std::size_t n_fields, bool header_only) {
+  BinaryReader r{std::ifstream(path, std::ios::binary), path};
+  RankFile h;
+  if (!r.f) throw std::runtime_error("no checkpoint file " + path);
   char magic[8];
   r.f.read(magic, sizeof magic);
-  const bool v02 = r.f && std::equal(magic, magic + 8, kMagic02);
-  const bool v03 = r.f && std::equal(magic, magic + 8, kMagic03);
-  const bool v04 = r.f && std::equal(magic, magic + 8, kMagic04);
-  if (!r.f || !(v02 || v03 || v04 || std::equal(magic, magic + 8, kMagic)))
-    throw std::runtime_error(r.path + " is not a turbid checkpoint");
-  const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>(), nz = r.get<std::int32_t>();
-  const int size = r.get<std::int32_t>(), rank = r.get<std::int32_t>();
+  h.v02 = r.f && std::equal(magic, magic + 8, kMagic02);
+  h.v03 = r.f && std::equal(magic, magic + 8, kMagic03);
+  h.v04 = r.f && std::equal(magic, magic + 8, kMagic04);
+  if (!r.f || !(h.v02 || h.v03 || h.v04 || std::equal(magic, magic + 8, kMagic)))
+    throw std::runtime_error(path + " is not a turbid checkpoint");
+  h.nx = r.get<std::int32_t>(), h.ny = r.get<std::int32_t>(), h.nz = r.get<std::int32_t>();
+  h.size = r.get<std::int32_t>(), h.rank = r.get<std::int32_t>();
   // Format 02 did not record its process grid: it was then most likely the automatic x-first one.
-  int px = 0, pz = 0;
-  if (v02) x_first_process_grid(sim.grid, size, px, pz);
+  if (h.v02) x_first_process_grid(g, h.size, h.px, h.pz);
   else {
-    px = r.get<std::int32_t>();
-    pz = r.get<std::int32_t>();
+    h.px = r.get<std::int32_t>();
+    h.pz = r.get<std::int32_t>();
   }
-  const int ns = r.get<std::int32_t>();
-  if (nx != sim.grid.nx || ny != sim.grid.ny || nz != sim.grid.nz)
-    throw std::runtime_error("checkpoint grid " + std::to_string(nx) + "x" + std::to_string(ny) + "x" +
-                             std::to_string(nz) + " differs from the case grid");
-  if (size != d.size || rank != d.rank)
-    throw std::runtime_error("checkpoint was written with " + std::to_string(size) + " ranks; this run has " +
-                             std::to_string(d.size));
-  if (px != d.px || pz != d.pz)
-    throw std::runtime_error("checkpoint was written with a " + std::to_string(px) + " x " + std::to_string(pz) +
-                             (v02 ? " process grid (format 02, which did not record it: the automatic grid of then)"
-                                  : " process grid") +
-                             "; this run has " + std::to_string(d.px) + " x " + std::to_string(d.pz) +
-                             ": set grid.ranks = [" + std::to_string(px) + ", " + std::to_string(pz) + "]");
-  if (ns != int(sim.st.c.size())) throw std::runtime_error("checkpoint has a different number of scalars");
-  sim.st.time = r.get<double>();
-  sim.st.dt = r.get<double>();
-  sim.st.step = long(r.get<std::int64_t>());
-  for (ScalarBudget& b : sim.st.budget) {
+  h.ns = r.get<std::int32_t>();
+  if (h.nx != g.nx || h.ny != g.ny || h.nz != g.nz)
+    throw std::runtime_error("checkpoint grid " + std::to_string(h.nx) + "x" + std::to_string(h.ny) + "x" +
+                             std::to_string(h.nz) + " differs from the case grid");
+  if (header_only) return h;
+  h.time = r.get<double>();
+  h.dt = r.get<double>();
+  h.step = long(r.get<std::int64_t>());
+  h.budget.resize(std::size_t(h.ns));
+  for (ScalarBudget& b : h.budget) {
     b.inflow = r.get<double>();
     b.outflow = r.get<double>();
     b.deposited = r.get<double>();
     b.eroded = r.get<double>();
   }
-  for (auto& dep : sim.st.deposit) {
-    std::vector<double> a = r.get_vec();
-    if (a.size() != dep.size()) throw std::runtime_error("checkpoint deposit map size mismatch");
-    dep = std::move(a);
-  }
-  const auto nout = r.get<std::uint64_t>();
-  sim.st.outflow_velocity.resize(nout);
-  for (auto& v : sim.st.outflow_velocity) v = r.get_vec();
-  for (Field* f : fields_of(sim)) {
-    const std::vector<double> a = r.get_vec();
-    if (a.size() != f->a.size()) throw std::runtime_error("checkpoint field size mismatch");
-    std::copy(a.begin(), a.end(), f->a.begin());
-  }
+  h.deposit.resize(std::size_t(h.ns));
+  for (auto& dep : h.deposit) dep = r.get_vec();
+  h.outflow.resize(r.get<std::uint64_t>());
+  for (auto& v : h.outflow) v = r.get_vec();
+  h.fields.resize(n_fields);
+  for (auto& f : h.fields) f = r.get_vec();
+  RunProgress& prog = h.prog;
   prog.next_output = r.get<double>();
   prog.next_snapshot = r.get<double>();
   prog.next_checkpoint = r.get<double>();
@@ -210,25 +206,154 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   prog.front_t = r.get_vec();
   prog.front_x = r.get_vec();
   const auto nsnap = r.get<std::uint64_t>();
-  prog.snapshot_files.clear();
   for (std::uint64_t q = 0; q < nsnap; ++q) {
     const double t = r.get<double>();
     prog.snapshot_files.emplace_back(t, r.get_str());
   }
-  prog.initial_inventory.clear();
-  if (!v02 && !v03) {
-    prog.initial_inventory = r.get_vec();
-    if (prog.initial_inventory.size() != sim.st.c.size())
-      throw std::runtime_error("checkpoint initial inventories do not match the scalars");
-  }
-  prog.particle_snapshot_files.clear();
-  if (!v02 && !v03 && !v04) {
+  if (!h.v02 && !h.v03) prog.initial_inventory = r.get_vec();
+  if (!h.v02 && !h.v03 && !h.v04) {
     const auto npsnap = r.get<std::uint64_t>();
     for (std::uint64_t q = 0; q < npsnap; ++q) {
       const double t = r.get<double>();
       prog.particle_snapshot_files.emplace_back(t, r.get_str());
     }
   }
+  return h;
+}
+
+// Where a cell of this rank's block (ghosts included) lies in the blocks of another process
+// grid, along one axis: the block and the index in it. Across a periodic face the image's block;
+// beyond a wall the ghost of the block at that wall.
+struct AxisSource {
+  std::vector<int> block, index;  // per local index + ng
+};
+AxisSource axis_source(int first, int local, int ng, int n, int parts, bool periodic) {
+  std::vector<int> start, count;
+  split_evenly(n, parts, start, count);
+  AxisSource a;
+  for (int i = -ng; i < local + ng; ++i) {
+    int q = first + i;
+    if (periodic) q = ((q % n) + n) % n;
+    int b = int(std::upper_bound(start.begin(), start.end(), q) - start.begin()) - 1;
+    b = std::clamp(b, 0, parts - 1);
+    a.block.push_back(b);
+    a.index.push_back(q - start[std::size_t(b)]);
+  }
+  return a;
+}
+
+}  // namespace
+
+void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& checkpoint_dir) {
+  const Decomp& d = sim.decomp;
+  const Grid& g = sim.grid;
+  std::string dir = checkpoint_dir;
+  if (!fs::exists(rank_file(dir, 0)) && fs::exists(dir + ".old")) dir += ".old";
+  auto fields = fields_of(sim);
+  const RankFile head = read_rank_file(rank_file(dir, 0), g, fields.size(), true);
+  if (head.ns != int(sim.st.c.size())) throw std::runtime_error("checkpoint has a different number of scalars");
+  const bool same_layout = head.size == d.size && head.px == d.px && head.pz == d.pz;
+  if (same_layout) {
+    // This rank's own file: its state exactly, ghosts included (bit-identical continuation).
+    RankFile h = read_rank_file(rank_file(dir, d.rank), g, fields.size(), false);
+    sim.st.time = h.time;
+    sim.st.dt = h.dt;
+    sim.st.step = h.step;
+    sim.st.budget = h.budget;
+    for (std::size_t s = 0; s < sim.st.deposit.size(); ++s) {
+      if (h.deposit[s].size() != sim.st.deposit[s].size()) throw std::runtime_error("checkpoint deposit map size mismatch");
+      sim.st.deposit[s] = std::move(h.deposit[s]);
+    }
+    sim.st.outflow_velocity = std::move(h.outflow);
+    for (std::size_t q = 0; q < fields.size(); ++q) {
+      if (h.fields[q].size() != fields[q]->a.size()) throw std::runtime_error("checkpoint field size mismatch");
+      std::copy(h.fields[q].begin(), h.fields[q].end(), fields[q]->a.begin());
+    }
+    prog = std::move(h.prog);
+  } else {
+    // Another process grid: every cell of this block, ghosts included, from the block of the
+    // writing run that holds it (its interior, the image across a periodic face, or the ghost
+    // beyond a wall), so the state is the one written, laid out anew; the sums of the budgets
+    // go to rank 0. Each rank reads the files whose blocks overlap its own.
+    const int ng = g.ng;
+    const AxisSource sx = axis_source(d.i0, d.nxl, ng, g.nx, head.px, d.periodic_x);
+    const AxisSource sz = axis_source(d.k0, d.nzl, ng, g.nz, head.pz, d.periodic_z);
+    std::vector<int> wx, wnx, wz, wnz;
+    split_evenly(g.nx, head.px, wx, wnx);
+    split_evenly(g.nz, head.pz, wz, wnz);
+    for (ScalarBudget& b : sim.st.budget) b = ScalarBudget{};
+    bool progress_read = false;
+    for (int cx = 0; cx < head.px; ++cx)
+      for (int cz = 0; cz < head.pz; ++cz) {
+        const int writer = cx * head.pz + cz;
+        const bool overlaps = std::count(sx.block.begin(), sx.block.end(), cx) > 0 &&
+                              std::count(sz.block.begin(), sz.block.end(), cz) > 0;
+        // Every rank reads rank 0's file (the run's progress), rank 0 every file (the budgets).
+        if (!overlaps && writer != 0 && d.rank != 0) continue;
+        RankFile h = read_rank_file(rank_file(dir, writer), g, fields.size(), false);
+        if (h.size != head.size || h.px != head.px || h.pz != head.pz)
+          throw std::runtime_error(rank_file(dir, writer) + " belongs to another checkpoint");
+        if (!progress_read) {
+          sim.st.time = h.time;
+          sim.st.dt = h.dt;
+          sim.st.step = h.step;
+          progress_read = true;
+        }
+        if (writer == 0) prog = h.prog;  // the snapshot index lives with rank 0
+        if (d.rank == 0)
+          for (std::size_t s = 0; s < h.budget.size(); ++s) {
+            sim.st.budget[s].inflow += h.budget[s].inflow;
+            sim.st.budget[s].outflow += h.budget[s].outflow;
+            sim.st.budget[s].deposited += h.budget[s].deposited;
+            sim.st.budget[s].eroded += h.budget[s].eroded;
+          }
+        if (!overlaps) continue;
+        const int wnxl = wnx[std::size_t(cx)], wnzl = wnz[std::size_t(cz)];
+        // The writer's field layout (core/field.hpp).
+        const std::size_t sy = std::size_t(wnxl + 2 * ng), sxy = sy * std::size_t(g.ny + 2 * ng);
+        auto at = [&](int i, int j, int k) { return std::size_t(i + ng) + sy * std::size_t(j + ng) + sxy * std::size_t(k + ng); };
+        for (std::size_t q = 0; q < fields.size(); ++q) {
+          if (h.fields[q].size() != sxy * std::size_t(wnzl + 2 * ng)) throw std::runtime_error("checkpoint field size mismatch");
+          Field& f = *fields[q];
+          for (int k = -ng; k < d.nzl + ng; ++k) {
+            if (sz.block[std::size_t(k + ng)] != cz) continue;
+            const int kw = sz.index[std::size_t(k + ng)];
+            for (int j = -ng; j < g.ny + ng; ++j)
+              for (int i = -ng; i < d.nxl + ng; ++i)
+                if (sx.block[std::size_t(i + ng)] == cx)
+                  f(i, j, k) = h.fields[q][at(sx.index[std::size_t(i + ng)], j, kw)];
+          }
+        }
+        for (std::size_t s = 0; s < sim.st.deposit.size(); ++s) {
+          if (sim.st.deposit[s].empty()) continue;
+          if (h.deposit[s].size() != std::size_t(wnxl) * wnzl) throw std::runtime_error("checkpoint deposit map size mismatch");
+          for (int k = 0; k < d.nzl; ++k)
+            for (int i = 0; i < d.nxl; ++i)
+              if (sx.block[std::size_t(i + ng)] == cx && sz.block[std::size_t(k + ng)] == cz)
+                sim.st.deposit[s][std::size_t(i) + std::size_t(d.nxl) * k] =
+                    h.deposit[s][std::size_t(sx.index[std::size_t(i + ng)]) + std::size_t(wnxl) * sz.index[std::size_t(k + ng)]];
+        }
+        // Outflow faces: x faces hold (j, k) cells, y faces (i, k), z faces (i, j).
+        for (int f = 0; f < kFaces && f < int(h.outflow.size()); ++f) {
+          std::vector<double>& mine = sim.st.outflow_velocity[std::size_t(f)];
+          const std::vector<double>& theirs = h.outflow[std::size_t(f)];
+          if (mine.empty() || theirs.empty()) continue;
+          const int axis = f / 2;
+          for (int t2 = 0; t2 < (axis == 2 ? g.ny : d.nzl); ++t2)
+            for (int t1 = 0; t1 < (axis == 0 ? g.ny : d.nxl); ++t1) {
+              const bool in_x = axis == 0 || sx.block[std::size_t(t1 + ng)] == cx;
+              const bool in_z = axis == 2 || sz.block[std::size_t(t2 + ng)] == cz;
+              if (!in_x || !in_z) continue;
+              const std::size_t src = axis == 0 ? std::size_t(t1) + std::size_t(g.ny) * sz.index[std::size_t(t2 + ng)]
+                                      : axis == 1 ? std::size_t(sx.index[std::size_t(t1 + ng)]) + std::size_t(wnxl) * sz.index[std::size_t(t2 + ng)]
+                                                  : std::size_t(sx.index[std::size_t(t1 + ng)]) + std::size_t(wnxl) * t2;
+              mine[std::size_t(t1) + std::size_t(axis == 0 ? g.ny : d.nxl) * t2] = theirs.at(src);
+            }
+        }
+      }
+  }
+  if (!prog.initial_inventory.empty() && prog.initial_inventory.size() != sim.st.c.size())
+    throw std::runtime_error("checkpoint initial inventories do not match the scalars");
   const std::vector<std::string> pfiles = particle_files(dir);
   if (sim.particles && pfiles.empty())
     throw std::runtime_error("the checkpoint holds no particles, and the case has a [particles] section");

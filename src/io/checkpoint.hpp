@@ -1,11 +1,12 @@
 #pragma once
 // Checkpoint/restart. Each rank writes its whole state (fields with ghosts, budgets, deposit maps, outflow
 // values, counters, run progress) in binary to RUN/checkpoint.tmp/rank_NNNN.bin, and with
-// particles the DEM's state to particles_NNNN.bin (DemSystem::write_state: a restart on another
-// rank count re-distributes the particles; the fields need the same rank count); once all ranks
+// particles the DEM's state to particles_NNNN.bin (DemSystem::write_state); once all ranks
 // are done, rank 0 swaps the folder in place of RUN/checkpoint (the previous one is kept as
 // checkpoint.old until the swap is complete), so a crash mid-write never destroys the last good
-// checkpoint. Reading restores the state bit for bit on the same number of ranks.
+// checkpoint. Reading restores the state bit for bit on the same rank count and process grid; on
+// another one each rank lays out its block from the files whose blocks overlap it (ghosts
+// included) and the particles are re-distributed.
 #include <string>
 #include <utility>
 #include <vector>

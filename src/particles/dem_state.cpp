@@ -88,6 +88,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
   removed_ = 0;
   removed_mass_ = 0;
   removed_by_face_.fill(0);
+  bool forces_of_files = true;  // every file held the forces of its particles' last step
   for (size_t fi = 0; fi < files.size(); ++fi) {
     // On the rank count of the checkpoint a rank reads its own file only.
     if (same_layout && fi != static_cast<size_t>(part_.rank)) continue;
@@ -176,15 +177,17 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
       continue;
     }
     // Another rank count: this rank's particles from every file, their contacts as records.
+    forces_of_files = forces_of_files && flags[1];
     std::vector<int64_t> kept;
     for (size_t i = 0; i < n_local; ++i) {
       if (!part_.owns(q.pos[i])) continue;
       const size_t k = p_.n_total();
       p_.resize(k + 1);
       p_.n_local = k + 1;
+      // With its force and torque: the next half kick uses the forces of the step that ended
+      // (a re-evaluation now would take the damping at the full-step velocity, not the half-step
+      // one of the Verlet step, and differ by O(dt)).
       p_.copy_from(k, q, i);
-      p_.force[k] = {};
-      p_.torque[k] = {};
       kept.push_back(p_.id[k]);
     }
     std::sort(kept.begin(), kept.end());
@@ -193,7 +196,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
   }
   if (!same_layout) {
     lists_valid_ = false;
-    forces_valid_ = false;
+    forces_valid_ = forces_of_files;
     rebuild_due_ = true;
   }
 }

@@ -96,6 +96,28 @@ PY
 # Restart identity with particles (contacts open, injection under way at the split).
 for np in 1 2; do restart_identity $np 40 box.toml -q --set time.end=1 --set output.snapshot_interval=0; done
 
+# A 2-rank checkpoint with particles continues on 1 rank: the particles are redistributed with
+# their contacts and forces. One fluid step (about 260 DEM steps) later it matches the 2-rank run
+# that never stopped: the same particles and counts exactly, the kinetic energy to 1e-9 (the
+# contact forces are summed in another order; measured: equal to the 12 printed digits). Lost
+# contact history, or forces re-evaluated at the restart, give 1e-6 and more.
+P=(-q --set time.end=1 --set output.snapshot_interval=0)
+$MPIEXEC -n 2 "$TURBID" run box.toml "${P[@]}" --set time.max_steps=21 --output p21 >/dev/null 2>&1 || fail "2-rank run, 21 steps"
+$MPIEXEC -n 2 "$TURBID" run box.toml "${P[@]}" --set time.max_steps=20 --output p2 >/dev/null 2>&1 || fail "2-rank run, 20 steps"
+"$TURBID" run --restart p2 -q --set time.max_steps=21 >/dev/null 2>errp1 && pass "a 2-rank particle checkpoint continues on 1 rank" \
+  || { fail "restart on 1 rank"; cat errp1; }
+/usr/bin/python3 - p21 p2 <<'PY' && pass "and matches the 2-rank run" || fail "1-rank continuation differs"
+import json, sys
+a, b = (json.load(open(d + "/summary.json")) for d in sys.argv[1:3])
+pa, pb = a["particles"], b["particles"]
+assert a["steps"] == b["steps"] == 21 and b["ranks"] == 1, (a["steps"], b["steps"], b["ranks"])
+for k in ("particles", "injected", "removed", "unplaced", "contacts", "wall_contacts"):
+    assert pa[k] == pb[k], (k, pa[k], pb[k])
+rel = abs(pa["kinetic_energy"] - pb["kinetic_energy"]) / pa["kinetic_energy"]
+print(f"  kinetic energy relative difference {rel:.2e}")
+assert rel < 1e-9, rel
+PY
+
 # Bad input: a clear error naming the key, exit 2, no run folder.
 expect_status 2 "an injector outside the domain is refused" -- "$TURBID" run box.toml --set 'particles.injection.0.max=[0.05,0.012,0.02]' --output bad1
 expect_in_stderr "particles.injection[0].min"

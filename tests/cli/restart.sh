@@ -1,6 +1,6 @@
 # Checkpoint/restart continues bit for bit on the same rank count and process grid: 40 steps straight equal 20
 # steps, a restart, and 20 more (the checkpoint files, which hold every field with its ghosts,
-# the budgets and the counters, must be byte-identical). A SIGTERM writes a checkpoint and exits
+# the budgets and the counters, must be byte-identical); on another one, to round-off. A SIGTERM writes a checkpoint and exits
 # with 128+15, and the run can be finished from it.
 source "$(dirname "$0")/common.inc"
 CASE=$SRC/cases/lock_exchange/case.toml
@@ -8,18 +8,37 @@ COMMON=(--set grid.cells=[64,16,1] --set domain.length=[0.8,0.1,0.0125] --set ou
 cd "$WORK"
 for np in 1 2; do restart_identity $np 40 "$CASE" "${COMMON[@]}"; done
 
-# A checkpoint holds each rank's slab of the process grid it was written on: a restart on another
-# grid of the same rank count (2 x 1 and 1 x 2 give slabs of one length on a 24 x 24 x-z grid) is
-# refused with the grid to set, and continues on that grid.
+# A checkpoint continues on another process grid and on another rank count: each cell of the new
+# blocks, ghosts included, comes from the block that wrote it. The continued runs agree with the
+# run that never stopped to round-off (other FFT plans, other sums), here 1e-10 relative in every
+# column of the last timeseries row. 2 x 1 checkpoint, continued on 1 x 2 and on 1 rank; a 1-rank
+# checkpoint continued on 2 ranks.
 CH=(--set grid.cells=[24,12,24] --set output.plots=false -q)
-$MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=4 \
-  --output grid21 >/dev/null 2>&1 || fail "2 x 1 run"
-expect_status 2 "restart on another process grid is refused" -- \
-  $MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[1,2]" --set time.max_steps=8 \
-  --restart grid21/checkpoint
-expect_in_stderr "set grid.ranks = [2, 1]"
-$MPIEXEC -n 2 "$TURBID" run "$SRC/bench/channel/case.toml" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=8 \
-  --restart grid21/checkpoint >/dev/null 2>&1 && pass "restart on the grid it was written on" || fail "restart on 2 x 1"
+CHCASE=$SRC/bench/channel/case.toml
+$MPIEXEC -n 2 "$TURBID" run "$CHCASE" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=8 --output whole21 \
+  >/dev/null 2>&1 || fail "2 x 1 run, 8 steps"
+"$TURBID" run "$CHCASE" "${CH[@]}" --set time.max_steps=8 --output whole1 >/dev/null 2>&1 || fail "1-rank run, 8 steps"
+$MPIEXEC -n 2 "$TURBID" run "$CHCASE" "${CH[@]}" --set "grid.ranks=[2,1]" --set time.max_steps=4 --output grid21 \
+  >/dev/null 2>&1 || fail "2 x 1 run"
+"$TURBID" run "$CHCASE" "${CH[@]}" --set time.max_steps=4 --output grid1 >/dev/null 2>&1 || fail "1-rank run"
+cp -r grid21 to12 && cp -r grid21 to1
+expect_status 0 "a 2 x 1 checkpoint continues on 1 x 2" -- $MPIEXEC -n 2 "$TURBID" run --restart to12 --set "grid.ranks=[1,2]" \
+  --set time.max_steps=8 -q
+expect_status 0 "a 2-rank checkpoint continues on 1 rank" -- "$TURBID" run --restart to1 --set "grid.ranks=[1,1]" --set time.max_steps=8 -q
+expect_status 0 "a 1-rank checkpoint continues on 2 ranks" -- $MPIEXEC -n 2 "$TURBID" run --restart grid1 \
+  --set time.max_steps=8 -q
+same_rows() {  # same_rows A B WHAT: the last timeseries rows of runs A and B agree to 1e-10
+  /usr/bin/python3 - "$1" "$2" <<'PY' && pass "$3" || fail "$3"
+import csv, sys
+a, b = (list(csv.DictReader(open(d + "/timeseries.csv")))[-1] for d in sys.argv[1:3])
+worst = max(abs(float(a[k]) - float(b[k])) / max(abs(float(a[k])), abs(float(b[k])), 1e-300) for k in a)
+print(f"  largest relative difference {worst:.2e}")
+assert a["step"] == b["step"] == "8" and worst < 1e-10, (a, b)
+PY
+}
+same_rows whole21 to12 "continued on 1 x 2 as the 2 x 1 run that never stopped"
+same_rows whole21 to1 "continued on 1 rank as the 2 x 1 run that never stopped"
+same_rows whole1 grid1 "continued on 2 ranks as the 1-rank run that never stopped"
 
 # --restart RUN alone continues from the configuration stored with the checkpoint (here: the
 # run's --set overrides are not repeated), bit for bit; the first part's config.resolved.toml is

@@ -27,15 +27,6 @@ expect_in_stderr "--set overrides"
 sums base | cmp -s - base.sums && pass "refused restart left the run folder untouched" \
   || fail "refused restart modified the run folder"
 
-# A 1-rank checkpoint on 2 ranks: rank 0's reason (the rank count in its header), once, and not
-# rank 1's "was it written with 2 ranks?" about its missing file.
-expect_status 2 "restart on another rank count" -- $MPIEXEC -n 2 "$TURBID" run "$CASE" "${COMMON[@]}" -q \
-  --set time.max_steps=8 --restart base/checkpoint
-expect_in_stderr "written with 1 ranks; this run has 2"
-grep -q "was it written with 2" "$WORK/err" && fail "backwards rank hint printed" || pass "no backwards rank hint"
-sums base | cmp -s - base.sums && pass "run folder untouched after the rank-count error" \
-  || fail "rank-count error modified the run folder"
-
 expect_status 2 "grid.ranks that does not match the rank count" -- $MPIEXEC -n 2 "$TURBID" run "$CASE" "${COMMON[@]}" \
   -q --set "grid.ranks=[2,2]" --output r22
 expect_in_stderr "grid.ranks"
