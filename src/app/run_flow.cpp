@@ -267,7 +267,10 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   auto sim_ptr = make_simulation(cfg, comm, log);
   if (!plan_cache.empty()) save_fft_plan_cache(plan_cache);
   Simulation& sim = *sim_ptr;
-  if (particle_case) sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
+  if (particle_case) {
+    sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
+    couple_to_fluid(*sim.particles, sim.grid, sim.decomp, sim.st.u, sim.st.v, sim.st.w, cfg.density, cfg.nu * cfg.density);
+  }
   DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
   RunProgress prog;
   if (restarted) {
@@ -334,10 +337,13 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
                s.excess_density_ratio, s.erosion ? ", erosion (Garcia-Parker)" : "");
   if (dem) {
     const DemCase& pc = particle_case->dem;
+    const bool one_way = particle_case->coupling == "one_way";
     log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, DEM step %.3g s (recommended "
-             "<= %.3g s), coupling \"%s\" (gravity, contacts and walls; no fluid forces)\n",
+             "<= %.3g s), coupling \"%s\" (%s)\n",
              pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, pc.settings.dt,
-             pc.dt_recommended, particle_case->coupling.c_str());
+             pc.dt_recommended, particle_case->coupling.c_str(),
+             one_way ? (particle_case->drag + " drag and buoyancy from the water; the water does not feel them").c_str()
+                     : "gravity, contacts and walls; no fluid forces");
   }
   const double div0 = sim.max_initial_scalar_divergence;
   log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");
@@ -353,7 +359,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   for (const ScalarConfig& s : cfg.scalars)
     for (const char* q : {"suspended_", "inflow_", "outflow_", "deposited_", "eroded_", "bed_"}) cols.push_back(q + s.name);
   if (dem)
-    for (const char* q : {"particles", "particle_kinetic_energy", "particle_contacts", "particles_removed",
+    for (const char* q : {"particles", "particle_mass", "particle_velocity_x", "particle_velocity_y",
+                          "particle_velocity_z", "particle_kinetic_energy", "particle_contacts", "particles_removed",
                           "particle_mass_removed"})
       cols.push_back(q);
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
@@ -406,8 +413,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     }
     if (dem) {
       const DemTotals t = dem->totals();
-      row.insert(row.end(), {double(t.particles), t.kinetic_energy, double(t.contacts + t.wall_contacts),
-                             double(t.removed), t.removed_mass});
+      row.insert(row.end(), {double(t.particles), t.mass, t.mean_velocity.x, t.mean_velocity.y, t.mean_velocity.z,
+                             t.kinetic_energy, double(t.contacts + t.wall_contacts), double(t.removed), t.removed_mass});
     }
     ts.row(row);
   };
@@ -465,7 +472,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
         log.warn("time.dt = %g s is above the stable limit %g s (cfl %g); the run may blow up\n", dt, limit, cfg.cfl);
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
-    if (dem) dem->advance(dt);  // DEM sub-steps over the fluid step (no fluid forces yet)
+    if (dem) dem->advance(dt);  // DEM sub-steps over the fluid step, feeling the fluid at t (one-way)
     advance(sim, dt);
     dt_prev = sim.st.dt;
 

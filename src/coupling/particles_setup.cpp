@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/config_reader.hpp"
+#include "coupling/fluid_forces.hpp"
 #include "flow/operators.hpp"
 
 namespace turbid {
@@ -22,7 +23,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   }
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
-  fp.coupling = d.choice("coupling", "none", {"none"});
+  fp.coupling = d.choice("coupling", "none", {"none", "one_way"});
+  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes"});
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
@@ -76,6 +78,22 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
   ps->dem = std::make_unique<DemSystem>(std::move(part), s);
   for (const InjectorSpec& j : fp.dem.injectors) ps->dem->add_injector(j);
   return ps;
+}
+
+void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
+                     double rho, double mu) {
+  if (ps.setup.coupling == "none") return;
+  FluidAtParticles f;
+  f.grid = &g;
+  f.decomp = &d;
+  f.u = &u;
+  f.v = &v;
+  f.w = &w;
+  f.rho = rho;
+  f.mu = mu;
+  f.gravity = ps.setup.dem.settings.gravity;
+  if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
+  ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); });
 }
 
 double particle_dt_limit(const DemSystem& dem, const Grid& g) {

@@ -10,8 +10,8 @@
 // the flow's (domain.gravity tilted by domain.slope). The particle partition is the fluid's
 // Decomp: the rank that owns a column of fluid cells owns the particles in it.
 //
-// coupling = "none" is the only setting so far: particles feel gravity, contacts and walls, not
-// the fluid, and the fluid does not feel them (docs/dem.md).
+// coupling = "none": particles feel gravity, contacts and walls, not the fluid; "one_way": also
+// the fluid's drag and buoyancy (coupling/fluid_forces.hpp). The fluid does not feel them yet.
 #include <mpi.h>
 
 #include <memory>
@@ -29,7 +29,8 @@ namespace turbid {
 
 struct FlowParticles {
   DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
-  std::string coupling = "none";  // how particles and fluid act on each other
+  std::string coupling = "none";  // how particles and fluid act on each other: "none", "one_way"
+  std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
 };
 
 // Reads and validates doc's [particles] against the flow configuration c (parse_config(doc)
@@ -54,6 +55,12 @@ struct ParticleSystem {
   ~ParticleSystem();
 };
 std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, const Decomp& d, const Grid& g);
+
+// With coupling "one_way", makes the fluid act on the particles: drag towards the velocity of
+// u, v, w (read at every DEM force evaluation, so they must hold the fluid at the start of the
+// fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water.
+void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
+                     double rho, double mu);
 
 // The largest outer step with which no particle moves more than half the smallest cell
 // (DESIGN: the particle CFL), from the current velocities (global); infinity without particles.

@@ -18,7 +18,7 @@ namespace turbid {
 
 namespace {
 
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '1'};
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '2'};  // 2: with the fluid arrays
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -61,6 +61,9 @@ void DemSystem::write_state(std::ostream& o) const {
   w.put(std::uint64_t(stats_.particle_contacts));
   w.put(std::uint64_t(stats_.wall_contacts));
   w.put(stats_.max_overlap_ratio);
+  w.put_vec(fluid_.u_fluid);  // what the fluid did over the last kick (empty without coupling)
+  w.put_vec(fluid_.accel);
+  w.put_vec(fluid_.rate);
   // The open contacts of the locals, seen from each of them (a pair of locals twice).
   std::vector<ContactRecord> rec;
   if (lists_valid_) {
@@ -160,6 +163,10 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     stats.particle_contacts = in.get<std::uint64_t>();
     stats.wall_contacts = in.get<std::uint64_t>();
     stats.max_overlap_ratio = in.get<double>();
+    FluidRelaxation fluid;
+    in.read_into(fluid.u_fluid);
+    in.read_into(fluid.accel);
+    in.read_into(fluid.rate);
     std::vector<ContactRecord> rec;
     in.read_into(rec);
     for (size_t i = 0; i < n_total; ++i) r_max_ = std::max(r_max_, q.radius[i]);
@@ -173,6 +180,9 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
       forces_valid_ = flags[1];
       rebuild_due_ = flags[2];
       stats_ = stats;
+      fluid_ = std::move(fluid);
+      // A case coupled now and not then (or the other way) evaluates the forces anew.
+      if (fluid_hook_ && fluid_.rate.size() != p_.n_local) forces_valid_ = false;
       restart_records_.items = std::move(rec);  // used only if the lists were not valid
       continue;
     }
@@ -196,7 +206,9 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
   }
   if (!same_layout) {
     lists_valid_ = false;
-    forces_valid_ = forces_of_files;
+    // The contact forces go on; with the fluid coupled the build evaluates them anew (the
+    // fluid's part from the restart's fluid field: equal to O(dt), not to round-off).
+    forces_valid_ = forces_of_files && !fluid_hook_;
     rebuild_due_ = true;
   }
 }

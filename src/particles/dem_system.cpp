@@ -238,16 +238,41 @@ void DemSystem::rebuild() {
   lists_valid_ = true;
   rebuild_due_ = false;
   ++rebuilds_;
+  if (fluid_hook_) forces_valid_ = false;  // the fluid arrays follow the old order: evaluate anew
 }
 
 void DemSystem::forces(double dt, const ExternalForce& ext) {
   stats_ = compute_contact_forces(p_, pairs_, wall_list_, walls_, table_, dt);
   if (ext) ext(p_);
+  if (fluid_hook_) {
+    fluid_.u_fluid.assign(p_.n_local, Vec3{});
+    fluid_.accel.assign(p_.n_local, Vec3{});
+    fluid_.rate.assign(p_.n_local, 0.0);
+    fluid_hook_(p_, fluid_);
+  }
   forces_valid_ = true;
 }
 
+namespace {
+// The velocity after a kick of h under acceleration a and relaxation towards uf at `rate`, exact
+// for constant a, uf and rate (FluidRelaxation); the plain kick v + h a without drag.
+inline Vec3 relaxed_kick(const Vec3& v, const Vec3& a, const Vec3& uf, double rate, double h) {
+  if (rate <= 0) return v + h * a;
+  const Vec3 terminal = uf + (1.0 / rate) * a;
+  return v + (-std::expm1(-rate * h)) * (terminal - v);
+}
+}  // namespace
+
 void DemSystem::kick(double h) {
   const Vec3 g = s_.gravity;
+  if (fluid_hook_) {
+    for (size_t i = 0; i < p_.n_local; ++i) {
+      const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
+      p_.vel[i] = relaxed_kick(p_.vel[i], a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+    }
+    return;
+  }
   for (size_t i = 0; i < p_.n_local; ++i) {
     p_.vel[i] += h * (p_.inv_mass[i] * p_.force[i] + g);
     p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
@@ -275,6 +300,16 @@ double DemSystem::kick_drift(double h, double dt) {
   // Kick and drift in one pass over memory (the loop is bandwidth bound).
   const Vec3 g = s_.gravity;
   double moved2 = 0;
+  if (fluid_hook_) {
+    for (size_t i = 0; i < p_.n_local; ++i) {
+      const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
+      p_.vel[i] = relaxed_kick(p_.vel[i], a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+      p_.pos[i] += dt * p_.vel[i];
+      moved2 = std::max(moved2, norm2(p_.pos[i] - p_.pos_at_build[i]));
+    }
+    return moved2;
+  }
   for (size_t i = 0; i < p_.n_local; ++i) {
     p_.vel[i] += h * (p_.inv_mass[i] * p_.force[i] + g);
     p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
@@ -320,7 +355,9 @@ void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
 }
 
 DemTotals DemSystem::totals() const {
-  double v[14] = {static_cast<double>(p_.n_local), 0, 0, 0, static_cast<double>(stats_.particle_contacts),
+  // count, kinetic, rotational, potential energy, contacts, wall contacts, removed, removed mass,
+  // removed per face (6), mass, momentum (3)
+  double v[18] = {static_cast<double>(p_.n_local), 0, 0, 0, static_cast<double>(stats_.particle_contacts),
                   static_cast<double>(stats_.wall_contacts), static_cast<double>(removed_), removed_mass_};
   for (size_t f = 0; f < 6; ++f) v[8 + f] = static_cast<double>(removed_by_face_[f]);
   for (size_t i = 0; i < p_.n_local; ++i) {
@@ -328,10 +365,12 @@ DemTotals DemSystem::totals() const {
     v[1] += 0.5 * m * norm2(p_.vel[i]);
     v[2] += 0.5 * p_.inertia(i) * norm2(p_.omega[i]);
     v[3] -= m * dot(s_.gravity, p_.pos[i] - s_.box_lo);
+    v[14] += m;
+    for (int k = 0; k < 3; ++k) v[15 + k] += m * p_.vel[i][k];
   }
   double mx = stats_.max_overlap_ratio;
   if (part_.size > 1) {
-    MPI_Allreduce(MPI_IN_PLACE, v, 14, MPI_DOUBLE, MPI_SUM, part_.comm);
+    MPI_Allreduce(MPI_IN_PLACE, v, 18, MPI_DOUBLE, MPI_SUM, part_.comm);
     MPI_Allreduce(MPI_IN_PLACE, &mx, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
   }
   DemTotals t;
@@ -344,6 +383,8 @@ DemTotals DemSystem::totals() const {
   t.removed = std::lround(v[6]);
   t.removed_mass = v[7];
   for (size_t f = 0; f < 6; ++f) t.removed_by_face[f] = std::lround(v[8 + f]);
+  t.mass = v[14];
+  for (int k = 0; k < 3; ++k) t.mean_velocity[k] = v[14] > 0 ? v[15 + k] / v[14] : 0.0;
   t.max_overlap_ratio = mx;
   t.injected = injected_;
   t.unplaced = unplaced_;

@@ -49,6 +49,18 @@ struct DemSettings {
   int px = 0, pz = 0;                    // process grid (0: automatic)
 };
 
+// What the fluid does to each local particle over the next kick (filled by the coupling, see
+// DemSystem::set_fluid): the particle relaxes towards the fluid velocity u_fluid at the rate
+// `rate` (drag force / (m |slip|), 1/s, frozen over the kick) and feels the extra acceleration
+// `accel` (buoyancy, pressure gradient). A kick of length h then solves
+//   dv/dt = a + rate (u_fluid - v),   a = F_contact/m + g + accel
+// exactly for constant a, u_fluid and rate: v -> w + (v - w) exp(-rate h), w = u_fluid + a/rate,
+// so a stiff drag (rate h >> 1) is stable and the terminal velocity w is exact.
+struct FluidRelaxation {
+  std::vector<Vec3> u_fluid, accel;
+  std::vector<double> rate;
+};
+
 struct DemTotals {  // global over ranks
   long particles = 0;
   double kinetic_energy = 0;     // translational, J
@@ -59,6 +71,8 @@ struct DemTotals {  // global over ranks
   long injected = 0, removed = 0, unplaced = 0, rebuilds = 0;
   double removed_mass = 0;                  // kg of the removed particles (parcels: real mass)
   std::array<long, 6> removed_by_face{};    // particles that left through each face
+  double mass = 0;                          // kg in the domain
+  Vec3 mean_velocity;                       // mass-weighted mean velocity, m/s
 };
 
 struct DemMemory {  // bytes per local particle, averaged over ranks
@@ -70,6 +84,9 @@ struct DemMemory {  // bytes per local particle, averaged over ranks
 class DemSystem {
  public:
   using ExternalForce = std::function<void(ParticleStore&)>;
+  // Fills the FluidRelaxation of the local particles (arrays sized n_local) from their current
+  // positions and velocities; called wherever the contact forces are evaluated.
+  using FluidHook = std::function<void(const ParticleStore&, FluidRelaxation&)>;
 
   DemSystem(MPI_Comm comm, DemSettings s);
   // On a given partition (a flow case: the fluid's column blocks and periodic axes).
@@ -99,6 +116,13 @@ class DemSystem {
   // removed particles go to rank 0). Throws std::runtime_error on a file that does not fit.
   void write_state(std::ostream& out) const;
   void read_state(const std::vector<std::string>& files);
+
+  // Lets the fluid act on the particles (one-way or two-way coupling); an empty hook: none.
+  void set_fluid(FluidHook hook) {
+    fluid_hook_ = std::move(hook);
+    forces_valid_ = false;
+  }
+  const FluidRelaxation& fluid() const { return fluid_; }
 
   DemTotals totals() const;  // collective
   DemMemory memory() const;  // collective
@@ -142,6 +166,8 @@ class DemSystem {
   std::array<long, 6> removed_by_face_{};
   double removed_mass_ = 0;
   ContactRecords restart_records_;  // contact history read from a checkpoint, for the next build
+  FluidHook fluid_hook_;
+  FluidRelaxation fluid_;
   bool lists_valid_ = false, forces_valid_ = false, rebuild_due_ = true;
 };
 

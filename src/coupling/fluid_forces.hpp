@@ -1,0 +1,52 @@
+#pragma once
+// The fluid's forces on the Lagrangian particles (one-way coupling, seed paper Part 2): the
+// velocity of the fluid at each particle, interpolated from the staggered grid, the drag towards
+// it and the buoyancy of the displaced water. Each local particle gets a FluidRelaxation entry
+// (particles/dem_system.hpp) that the DEM's kicks integrate exactly over a sub-step:
+//   dv/dt = F_contact/m + g (1 - rho_f/rho_p) + (u_f - v) / tau_p,
+//   1/tau_p = 18 mu f(Re_p) / (rho_p d^2),  Re_p = rho_f |u_f - v| d / mu,
+// with f the drag law's correction of the Stokes drag 3 pi mu d |slip| (f = C_D Re / 24), d the
+// real diameter (a parcel of N real particles, simulated with diameter N^(1/3) d, relaxes as one
+// of them) and rho_p the particle density. Drag laws: Stokes (f = 1, eq. 8 of the seed paper) and
+// Schiller & Naumann (1933) (f = 1 + 0.15 Re^0.687 below Re = 1000, C_D = 0.44 above; eq. 43),
+// the laws of the Eulerian classes (sediment/settling.hpp).
+// The dynamic pressure gradient, added mass and lift are not included yet, and the particles do
+// not act back on the water (coupling = "one_way").
+#include <variant>
+
+#include "core/field.hpp"
+#include "core/grid.hpp"
+#include "parallel/decomp.hpp"
+#include "particles/dem_system.hpp"
+
+namespace turbid {
+
+struct StokesDrag {
+  double factor(double) const { return 1.0; }
+};
+struct SchillerNaumannDrag {
+  double factor(double re) const;
+};
+using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag>;
+
+// The fluid as the particles see it over one fluid step: velocity fields with valid ghosts (one
+// layer around the block is enough), density, dynamic viscosity, gravity.
+struct FluidAtParticles {
+  const Grid* grid = nullptr;
+  const Decomp* decomp = nullptr;
+  const Field *u = nullptr, *v = nullptr, *w = nullptr;
+  double rho = 998.2, mu = 1.002e-3;
+  Vec3 gravity{0, -9.81, 0};
+  DragLaw drag = SchillerNaumannDrag{};
+};
+
+// The fluid velocity at x (global coordinates, inside this rank's block or at most a cell beyond
+// it): trilinear interpolation of each staggered component between its own nodes (u on x faces
+// and at y, z centres; v on y faces; w on z faces), the stretched y included. At a wall the
+// ghost nodes carry the boundary condition (no slip: zero at the wall).
+Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x);
+
+// Fills r (sized n_local) for the local particles of p.
+void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r);
+
+}  // namespace turbid

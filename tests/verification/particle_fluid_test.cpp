@@ -1,0 +1,181 @@
+// One-way coupling: the fluid's velocity at a particle and the drag and buoyancy it feels.
+//  - Interpolation: u, v, w set to linear functions of x, y, z at their own staggered nodes
+//    (ghosts included) on a stretched grid are read back exactly at random points (trilinear
+//    interpolation is exact for linear fields): to 1e-12 relative.
+//  - A quartz sphere of 100 um released at rest in still water with Stokes drag follows
+//    v(t) = w_t (1 - exp(-t / tau)), w_t = g (rho_p - rho_f) d^2 / (18 mu), tau = rho_p d^2 / (18 mu):
+//    the DEM's kick integrates constant drag and buoyancy exactly, so to 1e-12 of w_t at every
+//    output, through 20 tau.
+//  - With Schiller-Naumann drag (Re_p ~ 0.6) the sphere reaches the law's terminal velocity
+//    (SchillerNaumann::terminal_velocity, a Newton solve of the force balance) to 1e-9, and its
+//    velocity history follows an RK4 solution of dv/dt = g' - v / tau(Re(v)) to the measured
+//    error of the drag rate frozen over each DEM step (measured 4.1e-6 of w_t, tolerance 2e-5).
+//  - In a uniform stream U along x, the sphere's horizontal velocity relaxes to U as
+//    U (1 - exp(-t / tau)) (Stokes), to 1e-12 of U.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "coupling/fluid_forces.hpp"
+#include "sediment/settling.hpp"
+#include "support/flow_case.hpp"
+
+namespace turbid {
+namespace {
+
+constexpr double kD = 100e-6, kRhoP = 2650.0, kRho = 998.2, kNu = 1.0e-6, kG = 9.81;
+
+std::string settling_case(const std::string& drag, double u0) {
+  return R"(
+[domain]
+length = [0.004, 0.02, 0.004]
+[grid]
+cells = [4, 16, 4]
+stretching = "tanh_bottom"
+[fluid]
+viscosity = 1.0e-6
+density = 998.2
+[time]
+end = 1.0
+[les]
+model = "none"
+[initial]
+velocity = [)" + std::to_string(u0) + R"(, 0.0, 0.0]
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+y_lo = { type = "free_slip" }
+y_hi = { type = "free_slip" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[particles]
+coupling = "one_way"
+drag = ")" + drag + R"("
+[[particles.materials]]
+density = 2650.0
+youngs_modulus = 5e6
+[[particles.injection]]
+min = [0.002, 0.015, 0.002]
+max = [0.002001, 0.015001, 0.002001]
+count = 1
+diameter = 100e-6
+)";
+}
+
+struct Sphere {
+  std::unique_ptr<Simulation> sim;
+  DemSystem* dem = nullptr;
+};
+
+Sphere release(const std::string& drag, double u0 = 0.0) {
+  toml::table doc = toml::parse(settling_case(drag, u0));
+  const Config c = parse_config(doc);
+  const FlowParticles fp = read_flow_particles(doc, c);
+  Log log;
+  log.quiet = true;
+  Sphere s;
+  s.sim = make_simulation(c, MPI_COMM_SELF, log);
+  s.sim->particles = make_flow_particles(fp, s.sim->decomp, s.sim->grid);
+  couple_to_fluid(*s.sim->particles, s.sim->grid, s.sim->decomp, s.sim->st.u, s.sim->st.v, s.sim->st.w, kRho,
+                  kNu * kRho);
+  s.dem = s.sim->particles->dem.get();
+  s.dem->initialize();
+  return s;
+}
+
+TEST(ParticleFluid, InterpolationIsExactForLinearFields) {
+  auto sim = testing::make_sim(settling_case("stokes", 0.0), MPI_COMM_SELF);
+  const Grid& g = sim->grid;
+  auto lin = [](double x, double y, double z, double a) { return a + 2.0 * x - 3.0 * y + 0.5 * z; };
+  for (int k = -g.ng; k < g.nz + g.ng; ++k)
+    for (int j = -g.ng; j < g.ny + g.ng; ++j)
+      for (int i = -g.ng; i < g.nx + g.ng; ++i) {
+        const double xc = (i + 0.5) * g.dx, xf = (i + 1) * g.dx, zc = (k + 0.5) * g.dz, zf = (k + 1) * g.dz;
+        const double yc = g.yc[j];
+        // v(j) sits at yf[j + 1]; beyond the faces array continue with the ghost cells' heights
+        const double yf = j + 1 <= g.ny ? (j + 1 >= 0 ? g.yf[size_t(j + 1)] : -g.yf[size_t(-(j + 1))])
+                                        : 2 * g.ly - g.yf[size_t(2 * g.ny - (j + 1))];
+        sim->st.u(i, j, k) = lin(xf, yc, zc, 1.0);
+        sim->st.v(i, j, k) = lin(xc, yf, zc, 2.0);
+        sim->st.w(i, j, k) = lin(xc, yc, zf, 3.0);
+      }
+  FluidAtParticles f;
+  f.grid = &g;
+  f.decomp = &sim->decomp;
+  f.u = &sim->st.u;
+  f.v = &sim->st.v;
+  f.w = &sim->st.w;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(0, g.lx), uy(0, g.ly), uz(0, g.lz);
+  double worst = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Vec3 x{ux(rng), uy(rng), uz(rng)};
+    const Vec3 got = fluid_velocity_at(f, x);
+    const Vec3 want{lin(x.x, x.y, x.z, 1.0), lin(x.x, x.y, x.z, 2.0), lin(x.x, x.y, x.z, 3.0)};
+    worst = std::max(worst, norm(got - want) / norm(want));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(ParticleFluid, StokesSettlingFromRest) {
+  Sphere s = release("stokes");
+  const double mu = kNu * kRho, tau = kRhoP * kD * kD / (18 * mu);
+  const double wt = kG * (kRhoP - kRho) * kD * kD / (18 * mu);
+  double worst = 0;
+  for (int n = 1; n <= 40; ++n) {
+    s.dem->advance(0.5 * tau);  // outer steps of tau/2, each many DEM steps
+    const double t = s.dem->time(), v = s.dem->particles().vel[0].y;
+    worst = std::max(worst, std::abs(v - (-wt * (1 - std::exp(-t / tau)))) / wt);
+    EXPECT_NEAR(s.dem->particles().vel[0].x, 0.0, 1e-15);
+  }
+  std::printf("Stokes settling: w_t = %.6g m/s, tau = %.4g s, largest error %.2e w_t over 20 tau\n", wt, tau, worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(ParticleFluid, SchillerNaumannTerminalVelocityAndHistory) {
+  Sphere s = release("schiller_naumann");
+  const double mu = kNu * kRho;
+  const double wt = SchillerNaumann{}.terminal_velocity({kD, kRhoP}, {kRho, mu, kG});
+  // Reference: RK4 of dv/dt = g' - (18 mu f(Re) / (rho_p d^2)) v, 1e5 steps over the run.
+  const double gp = kG * (1 - kRho / kRhoP);
+  auto accel = [&](double v) {
+    const double re = std::abs(v) * kD / kNu;
+    return -gp - 18 * mu * SchillerNaumannDrag{}.factor(re) / (kRhoP * kD * kD) * v;
+  };
+  const double tau = kRhoP * kD * kD / (18 * mu), t_end = 20 * tau;
+  double v_ref = 0, t_ref = 0, worst = 0;
+  const int per_output = 2500;
+  for (int n = 1; n <= 40; ++n) {
+    s.dem->advance(t_end / 40);
+    for (int q = 0; q < per_output; ++q) {
+      const double h = t_end / 40 / per_output;
+      const double k1 = accel(v_ref), k2 = accel(v_ref + 0.5 * h * k1), k3 = accel(v_ref + 0.5 * h * k2),
+                   k4 = accel(v_ref + h * k3);
+      v_ref += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t_ref += h;
+    }
+    worst = std::max(worst, std::abs(s.dem->particles().vel[0].y - v_ref) / wt);
+  }
+  const double v_end = -s.dem->particles().vel[0].y;
+  std::printf("Schiller-Naumann settling: terminal %.8g m/s (law %.8g, Re = %.3f), history error %.2e w_t, DEM dt %.3g s\n",
+              v_end, wt, wt * kD / kNu, worst, s.dem->settings().dt);
+  EXPECT_NEAR(v_end / wt, 1.0, 1e-9);
+  EXPECT_LT(worst, 2e-5);  // measured 4.1e-6 (the rate frozen over each DEM step of 7e-7 s)
+}
+
+TEST(ParticleFluid, RelaxesToAUniformStream) {
+  const double u0 = 0.05;
+  Sphere s = release("stokes", u0);
+  const double tau = kRhoP * kD * kD / (18 * kNu * kRho);
+  double worst = 0;
+  for (int n = 1; n <= 20; ++n) {
+    s.dem->advance(0.5 * tau);
+    const double t = s.dem->time();
+    worst = std::max(worst, std::abs(s.dem->particles().vel[0].x - u0 * (1 - std::exp(-t / tau))) / u0);
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+}  // namespace
+}  // namespace turbid
