@@ -337,13 +337,15 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
                s.excess_density_ratio, s.erosion ? ", erosion (Garcia-Parker)" : "");
   if (dem) {
     const DemCase& pc = particle_case->dem;
-    const bool one_way = particle_case->coupling == "one_way";
+    const bool coupled = particle_case->coupling != "none";
+    const bool two_way = particle_case->coupling == "two_way";
     log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, DEM step %.3g s (recommended "
              "<= %.3g s), coupling \"%s\" (%s)\n",
              pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, pc.settings.dt,
              pc.dt_recommended, particle_case->coupling.c_str(),
-             one_way ? (particle_case->drag + " drag and buoyancy from the water; the water does not feel them").c_str()
-                     : "gravity, contacts and walls; no fluid forces");
+             !coupled  ? "gravity, contacts and walls; no fluid forces"
+             : two_way ? (particle_case->drag + " drag and buoyancy from the water, its reaction on the water").c_str()
+                       : (particle_case->drag + " drag and buoyancy from the water; the water does not feel them").c_str());
   }
   const double div0 = sim.max_initial_scalar_divergence;
   log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");
@@ -472,7 +474,11 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
         log.warn("time.dt = %g s is above the stable limit %g s (cfl %g); the run may blow up\n", dt, limit, cfg.cfl);
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
-    if (dem) dem->advance(dt);  // DEM sub-steps over the fluid step, feeling the fluid at t (one-way)
+    if (dem) {  // DEM sub-steps over the fluid step, feeling the fluid at t; their reaction (two-way)
+      start_particle_source(*sim.particles);
+      dem->advance(dt);
+      finish_particle_source(*sim.particles, g, sim.decomp, cfg.density, dt);
+    }
     advance(sim, dt);
     dt_prev = sim.st.dt;
 

@@ -46,22 +46,70 @@ double trilinear(const Field& f, const Bracket& x, const Bracket& y, const Brack
   return lerp(lerp(c00, c10, y.t), lerp(c01, c11, y.t), z.t);
 }
 
+// The brackets of a point for each staggered component: u (x faces, y and z centres), v (y
+// faces), w (z faces), in local indices.
+struct NodeBrackets {
+  Bracket xc, xf, yc, yf, zc, zf;
+};
+NodeBrackets brackets_at(const Grid& g, const Decomp& d, const Vec3& x) {
+  const int ng = g.ng;
+  // Local coordinates in cells; node index ranges stay inside the ghosted arrays.
+  const double sx = x.x / g.dx - d.i0, sz = x.z / g.dz - d.k0;
+  NodeBrackets b;
+  b.xc = uniform_bracket(sx - 0.5, -ng, d.nxl + ng - 1);
+  b.xf = uniform_bracket(sx - 1.0, -ng, d.nxl + ng - 1);
+  b.zc = uniform_bracket(sz - 0.5, -ng, d.nzl + ng - 1);
+  b.zf = uniform_bracket(sz - 1.0, -ng, d.nzl + ng - 1);
+  // y: centres yc[j] (ghosts mirrored about the walls), faces: v(j) sits at yf[j + 1].
+  b.yc = stretched_bracket(x.y, -1, g.ny, [&](int j) { return g.yc[j]; });
+  b.yf = stretched_bracket(x.y, -1, g.ny - 1, [&](int j) { return g.yf[static_cast<size_t>(j + 1)]; });
+  return b;
+}
+
+// A bracket whose nodes outside [lo, hi] (global indices; any along a periodic axis) give their
+// weight to the other node.
+Bracket inside(Bracket b, int offset, int lo, int hi, bool periodic) {
+  if (periodic) return b;
+  if (b.i + offset < lo) return {b.i, 1.0};
+  if (b.i + 1 + offset > hi) return {b.i, 0.0};
+  return b;
+}
+
+void spread(Field& f, const Bracket& x, const Bracket& y, const Bracket& z, double value) {
+  const double wx[2] = {1 - x.t, x.t}, wy[2] = {1 - y.t, y.t}, wz[2] = {1 - z.t, z.t};
+  for (int c = 0; c < 2; ++c)
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) {
+        const double w = wx[a] * wy[b] * wz[c];
+        if (w != 0.0) f(x.i + a, y.i + b, z.i + c) += w * value;
+      }
+}
+
 }  // namespace
 
 Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x) {
   const Grid& g = *f.grid;
-  const Decomp& d = *f.decomp;
-  const int ng = g.ng;
-  // Local coordinates in cells; node index ranges stay inside the ghosted arrays.
-  const double sx = x.x / g.dx - d.i0, sz = x.z / g.dz - d.k0;
-  const Bracket xc = uniform_bracket(sx - 0.5, -ng, d.nxl + ng - 1), xf = uniform_bracket(sx - 1.0, -ng, d.nxl + ng - 1);
-  const Bracket zc = uniform_bracket(sz - 0.5, -ng, d.nzl + ng - 1), zf = uniform_bracket(sz - 1.0, -ng, d.nzl + ng - 1);
-  // y: centres yc[j] (ghosts mirrored about the walls), faces: v(j) sits at yf[j + 1].
-  const Bracket yc = stretched_bracket(x.y, -1, g.ny, [&](int j) { return g.yc[j]; });
-  const Bracket yf = stretched_bracket(x.y, -1, g.ny - 1, [&](int j) { return g.yf[static_cast<size_t>(j + 1)]; });
-  Vec3 u{trilinear(*f.u, xf, yc, zc), trilinear(*f.v, xc, yf, zc), 0.0};
-  if (g.nz > 1) u.z = trilinear(*f.w, xc, yc, zf);
+  const NodeBrackets b = brackets_at(g, *f.decomp, x);
+  Vec3 u{trilinear(*f.u, b.xf, b.yc, b.zc), trilinear(*f.v, b.xc, b.yf, b.zc), 0.0};
+  if (g.nz > 1) u.z = trilinear(*f.w, b.xc, b.yc, b.zf);
   return u;
+}
+
+void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const std::vector<Vec3>& impulse, Field& su,
+                      Field& sv, Field& sw) {
+  const Grid& g = *f.grid;
+  const Decomp& d = *f.decomp;
+  const bool px = d.periodic_x, pz = d.periodic_z;
+  for (size_t i = 0; i < p.n_local; ++i) {
+    const NodeBrackets b = brackets_at(g, d, p.pos[i]);
+    // Updated nodes only: u faces 0..nx-2 and w faces 0..nz-2 between walls, v faces 0..ny-2.
+    const Bracket xc = inside(b.xc, d.i0, 0, g.nx - 1, px), xf = inside(b.xf, d.i0, 0, g.nx - 2, px);
+    const Bracket zc = inside(b.zc, d.k0, 0, g.nz - 1, pz), zf = inside(b.zf, d.k0, 0, g.nz - 2, pz);
+    const Bracket yc = inside(b.yc, 0, 0, g.ny - 1, false), yf = inside(b.yf, 0, 0, g.ny - 2, false);
+    spread(su, xf, yc, zc, -impulse[i].x);
+    spread(sv, xc, yf, zc, -impulse[i].y);
+    if (g.nz > 1) spread(sw, xc, yc, zf, -impulse[i].z);
+  }
 }
 
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r) {

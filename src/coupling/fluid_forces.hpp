@@ -49,4 +49,13 @@ Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x);
 // Fills r (sized n_local) for the local particles of p.
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r);
 
+// Two-way coupling: adds the water's reaction to the drag impulses of the local particles,
+// -impulse (kg m/s), onto the staggered velocity nodes around each particle with the weights of
+// fluid_velocity_at (so the transfer is the adjoint of the interpolation and conserves momentum
+// exactly). Nodes on or beyond a wall or an open face take no share: their weight goes to the
+// node inside. Ghost nodes of a neighbouring rank or a periodic image collect what falls there
+// (reverse_halo_sum hands it on).
+void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const std::vector<Vec3>& impulse, Field& su,
+                      Field& sv, Field& sw);
+
 }  // namespace turbid

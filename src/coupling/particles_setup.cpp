@@ -23,7 +23,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   }
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
-  fp.coupling = d.choice("coupling", "none", {"none", "one_way"});
+  fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way"});
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes"});
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
@@ -93,7 +93,37 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.mu = mu;
   f.gravity = ps.setup.dem.settings.gravity;
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
-  ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); });
+  DemSystem::ReactionHook reaction;
+  if (ps.setup.coupling == "two_way") {
+    ps.two_way = true;
+    for (Field* s : {&ps.su, &ps.sv, &ps.sw}) *s = Field(d.nxl, g.ny, d.nzl, g.ng);
+    ParticleSystem* sys = &ps;
+    reaction = [f, sys](const ParticleStore& p, const std::vector<Vec3>& impulse) {
+      deposit_reaction(f, p, impulse, sys->su, sys->sv, sys->sw);
+    };
+  }
+  ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
+}
+
+void start_particle_source(ParticleSystem& ps) {
+  if (!ps.two_way) return;
+  for (Field* s : {&ps.su, &ps.sv, &ps.sw}) std::fill(s->a.begin(), s->a.end(), 0.0);
+}
+
+void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt) {
+  if (!ps.two_way) return;
+  for (Field* s : {&ps.su, &ps.sv, &ps.sw}) reverse_halo_sum(d, *s);
+  const double area_xz = g.dx * g.dz;
+  for (int k = 0; k < d.nzl; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      const double cu = 1.0 / (rho * area_xz * g.dyf[j] * dt);  // u, w nodes: cell height
+      const double cv = j < g.ny - 1 ? 1.0 / (rho * area_xz * g.dyc[j] * dt) : 0.0;  // v: between centres
+      for (int i = 0; i < d.nxl; ++i) {
+        ps.su(i, j, k) *= cu;
+        ps.sv(i, j, k) *= cv;
+        ps.sw(i, j, k) *= cu;
+      }
+    }
 }
 
 double particle_dt_limit(const DemSystem& dem, const Grid& g) {

@@ -11,7 +11,8 @@
 // Decomp: the rank that owns a column of fluid cells owns the particles in it.
 //
 // coupling = "none": particles feel gravity, contacts and walls, not the fluid; "one_way": also
-// the fluid's drag and buoyancy (coupling/fluid_forces.hpp). The fluid does not feel them yet.
+// the fluid's drag and buoyancy (coupling/fluid_forces.hpp); "two_way": and the water feels the
+// drag's reaction, as a momentum source spread onto the velocity nodes around each particle.
 #include <mpi.h>
 
 #include <memory>
@@ -49,6 +50,12 @@ struct ParticleSystem {
   MPI_Comm comm = MPI_COMM_NULL;
   std::unique_ptr<DemSystem> dem;
   FlowParticles setup;
+  // Two-way coupling: the particles' force on the water over the fluid step, per unit mass of
+  // water at each velocity node (m/s2), on the fluid's layout; gathered during the DEM sub-steps
+  // (first as momentum, kg m/s), finished by finish_particle_source, added to the momentum
+  // tendencies by advance() (solver/step.cpp), cleared by the next DEM advance.
+  bool two_way = false;
+  Field su, sv, sw;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -56,11 +63,17 @@ struct ParticleSystem {
 };
 std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, const Decomp& d, const Grid& g);
 
-// With coupling "one_way", makes the fluid act on the particles: drag towards the velocity of
-// u, v, w (read at every DEM force evaluation, so they must hold the fluid at the start of the
-// fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water.
+// With coupling "one_way" or "two_way", makes the fluid act on the particles: drag towards the
+// velocity of u, v, w (read at every DEM force evaluation, so they must hold the fluid at the
+// start of the fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water. With
+// "two_way" the drag's reaction is gathered into ps.su, sv, sw.
 void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
                      double rho, double mu);
+// Before the DEM advance of a fluid step: clears the reaction fields (two-way coupling).
+void start_particle_source(ParticleSystem& ps);
+// After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
+// turns momentum into acceleration: / (rho * node volume * dt).
+void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt);
 
 // The largest outer step with which no particle moves more than half the smallest cell
 // (DESIGN: the particle CFL), from the current velocities (global); infinity without particles.

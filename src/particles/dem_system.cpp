@@ -249,6 +249,7 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
     fluid_.accel.assign(p_.n_local, Vec3{});
     fluid_.rate.assign(p_.n_local, 0.0);
     fluid_hook_(p_, fluid_);
+    if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   }
   forces_valid_ = true;
 }
@@ -263,12 +264,21 @@ inline Vec3 relaxed_kick(const Vec3& v, const Vec3& a, const Vec3& uf, double ra
 }
 }  // namespace
 
+void DemSystem::hand_over_impulses() {
+  if (!reaction_hook_ || fluid_.impulse.empty()) return;
+  reaction_hook_(p_, fluid_.impulse);
+  std::fill(fluid_.impulse.begin(), fluid_.impulse.end(), Vec3{});
+}
+
 void DemSystem::kick(double h) {
   const Vec3 g = s_.gravity;
   if (fluid_hook_) {
+    const bool react = !fluid_.impulse.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
-      p_.vel[i] = relaxed_kick(p_.vel[i], a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const Vec3 v0 = p_.vel[i];
+      p_.vel[i] = relaxed_kick(v0, a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     }
     return;
@@ -301,9 +311,12 @@ double DemSystem::kick_drift(double h, double dt) {
   const Vec3 g = s_.gravity;
   double moved2 = 0;
   if (fluid_hook_) {
+    const bool react = !fluid_.impulse.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
-      p_.vel[i] = relaxed_kick(p_.vel[i], a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const Vec3 v0 = p_.vel[i];
+      p_.vel[i] = relaxed_kick(v0, a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.pos[i] += dt * p_.vel[i];
       moved2 = std::max(moved2, norm2(p_.pos[i] - p_.pos_at_build[i]));
@@ -322,6 +335,7 @@ double DemSystem::kick_drift(double h, double dt) {
 void DemSystem::finish_step(double dt, double moved2, const ExternalForce& ext) {
   t_ += dt;
   ++steps_;
+  hand_over_impulses();  // before insertion or a build changes the particles' order
   // Every rank injects the same particles (rebuild_due_ agrees), only owners add them.
   if (!injectors_.empty()) inject_due();
   if (part_.size > 1) MPI_Allreduce(MPI_IN_PLACE, &moved2, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
@@ -346,6 +360,7 @@ void DemSystem::advance_steps(long n, double dt, const ExternalForce& ext) {
     if (k + 1 < n) moved2 = kick_drift(h_open + h_close, dt);
   }
   if (h_close > 0) kick(h_close);
+  hand_over_impulses();
 }
 
 void DemSystem::advance(double dt_outer, const ExternalForce& ext) {

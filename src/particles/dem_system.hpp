@@ -56,9 +56,13 @@ struct DemSettings {
 //   dv/dt = a + rate (u_fluid - v),   a = F_contact/m + g + accel
 // exactly for constant a, u_fluid and rate: v -> w + (v - w) exp(-rate h), w = u_fluid + a/rate,
 // so a stiff drag (rate h >> 1) is stable and the terminal velocity w is exact.
+// The drag's impulse on each particle over the kicks since the last hand-over is
+// impulse = m (v_after - v_before - h a) (kg m/s), the water's reaction its negative (two-way
+// coupling, DemSystem::set_fluid's reaction hook).
 struct FluidRelaxation {
   std::vector<Vec3> u_fluid, accel;
   std::vector<double> rate;
+  std::vector<Vec3> impulse;
 };
 
 struct DemTotals {  // global over ranks
@@ -87,6 +91,9 @@ class DemSystem {
   // Fills the FluidRelaxation of the local particles (arrays sized n_local) from their current
   // positions and velocities; called wherever the contact forces are evaluated.
   using FluidHook = std::function<void(const ParticleStore&, FluidRelaxation&)>;
+  // Takes the drag impulses of the local particles (two-way coupling), at their current
+  // positions, before every list build and at the end of advance(); they are then zeroed.
+  using ReactionHook = std::function<void(const ParticleStore&, const std::vector<Vec3>& impulse)>;
 
   DemSystem(MPI_Comm comm, DemSettings s);
   // On a given partition (a flow case: the fluid's column blocks and periodic axes).
@@ -118,8 +125,9 @@ class DemSystem {
   void read_state(const std::vector<std::string>& files);
 
   // Lets the fluid act on the particles (one-way or two-way coupling); an empty hook: none.
-  void set_fluid(FluidHook hook) {
+  void set_fluid(FluidHook hook, ReactionHook reaction = {}) {
     fluid_hook_ = std::move(hook);
+    reaction_hook_ = std::move(reaction);
     forces_valid_ = false;
   }
   const FluidRelaxation& fluid() const { return fluid_; }
@@ -167,6 +175,8 @@ class DemSystem {
   double removed_mass_ = 0;
   ContactRecords restart_records_;  // contact history read from a checkpoint, for the next build
   FluidHook fluid_hook_;
+  ReactionHook reaction_hook_;
+  void hand_over_impulses();
   FluidRelaxation fluid_;
   bool lists_valid_ = false, forces_valid_ = false, rebuild_due_ = true;
 };

@@ -127,6 +127,21 @@ void implicit_vertical_diffusion(Simulation& sim, double beta_dt) {
   }
 }
 
+// fu, fv, fw += the particles' force per unit mass of water over the updated unknowns.
+void add_particle_source(const ParticleSystem& ps, const Extents& e, Field& fu, Field& fv, Field& fw) {
+  auto add = [](Field& f, const Field& s, int iend, int jend, int kend) {
+    for (int k = 0; k < kend; ++k)
+      for (int j = 0; j < jend; ++j) {
+        double* q = &f(0, j, k);
+        const double* r = &s(0, j, k);
+        for (int i = 0; i < iend; ++i) q[i] += r[i];
+      }
+  };
+  add(fu, ps.su, e.u_end, e.ny, e.nz);
+  add(fv, ps.sv, e.nx, e.v_end, e.nz);
+  if (!e.two_d) add(fw, ps.sw, e.nx, e.ny, e.w_end);
+}
+
 // dst = a * start + b * (dst + dt * rhs) over the updated unknowns of one component.
 void stage_update(Field& dst, const Field& start, const Field& rhs, double a, double b, double dt, int iend, int jend,
                   int kend) {
@@ -369,6 +384,8 @@ void advance(Simulation& sim, double dt) {
     // Momentum tendencies and the scalars' stage values (deposition and erosion at the bed);
     // plane by plane together where the scalars are swept one at a time.
     momentum_and_scalar_stage(sim, buoyancy, stage, dt, wrap_x, y_ghosts, clock);
+    // The particles' reaction on the water (two-way coupling), held over the step's stages.
+    if (sim.particles && sim.particles->two_way) add_particle_source(*sim.particles, e, sim.fu, sim.fv, sim.fw);
     stage_update(st.u, sim.u0, sim.fu, a, b, dt, e.u_end, e.ny, e.nz);
     stage_update(st.v, sim.v0, sim.fv, a, b, dt, e.nx, e.v_end, e.nz);
     if (!e.two_d) stage_update(st.w, sim.w0, sim.fw, a, b, dt, e.nx, e.ny, e.w_end);

@@ -179,3 +179,85 @@ TEST(ParticleFluid, RelaxesToAUniformStream) {
 
 }  // namespace
 }  // namespace turbid
+
+namespace turbid {
+namespace {
+
+// Two-way coupling conserves momentum: spheres thrown through still water in a box periodic in x
+// and z, between free-slip walls, without gravity. The water's horizontal momentum changes only
+// through the particles' reaction (advection, viscosity and the pressure of a periodic box
+// conserve it), so the total of water and particles must stay at the particles' initial
+// momentum: to round-off (1e-12 of it) after 40 fluid steps, while the particles hand most of
+// it to the water.
+TEST(ParticleFluid, TwoWayCouplingConservesMomentum) {
+  const std::string text = R"(
+[domain]
+length = [0.02, 0.02, 0.02]
+gravity = 0.0
+[grid]
+cells = [12, 12, 12]
+stretching = "tanh_both"
+[time]
+end = 1.0
+[les]
+model = "smagorinsky"
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+y_lo = { type = "free_slip" }
+y_hi = { type = "free_slip" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[particles]
+coupling = "two_way"
+[[particles.materials]]
+density = 2500.0
+youngs_modulus = 5e6
+[[particles.injection]]
+min = [0.0, 0.006, 0.0]
+max = [0.02, 0.014, 0.02]
+velocity = [0.3, 0.05, 0.1]
+count = 60
+diameter = 1e-3
+)";
+  toml::table doc = toml::parse(text);
+  const Config c = parse_config(doc);
+  const FlowParticles fp = read_flow_particles(doc, c);
+  Log log;
+  log.quiet = true;
+  auto sim = make_simulation(c, MPI_COMM_SELF, log);
+  sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
+  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st.u, sim->st.v, sim->st.w, c.density, c.nu * c.density);
+  DemSystem& dem = *sim->particles->dem;
+  dem.initialize();
+  const Grid& g = sim->grid;
+  auto momentum = [&](int axis) {  // [water, particles], kg m/s
+    double water = 0, grains = 0;
+    const Field& f = axis == 0 ? sim->st.u : sim->st.w;
+    for (int k = 0; k < g.nz; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) water += c.density * f(i, j, k) * g.dx * g.dyf[j] * g.dz;
+    const ParticleStore& p = dem.particles();
+    for (size_t i = 0; i < p.n_local; ++i) grains += p.mass(i) * (axis == 0 ? p.vel[i].x : p.vel[i].z);
+    return std::array<double, 2>{water, grains};
+  };
+  const auto x0 = momentum(0), z0 = momentum(2);
+  const double dt = 2e-3;
+  for (int n = 0; n < 40; ++n) {
+    start_particle_source(*sim->particles);
+    dem.advance(dt);
+    finish_particle_source(*sim->particles, g, sim->decomp, c.density, dt);
+    advance(*sim, dt);
+  }
+  const auto x1 = momentum(0), z1 = momentum(2);
+  const double ex = std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1];
+  const double ez = std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1];
+  std::printf("two-way: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z)\n",
+              100 * x1[0] / x0[1], ex, ez);
+  EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
+  EXPECT_LT(ex, 1e-12);
+  EXPECT_LT(ez, 1e-12);
+}
+
+}  // namespace
+}  // namespace turbid

@@ -1,0 +1,104 @@
+// Two-way coupling on 2 ranks against 1 rank: spheres thrown through water across the rank
+// border and the periodic faces hand momentum to the water through the reaction spread onto the
+// velocity nodes around them, including ghost nodes that reverse_halo_sum hands to the owning
+// rank. After 10 fluid steps the water's velocity (gathered) and the particles' positions agree
+// with the 1-rank run to round-off amplified by the steps: 1e-10 relative and 1e-12 m (FlowMpi
+// holds the flow alone to 1e-11). A reaction left in a ghost node, or added twice, moves the
+// water by the size of the source itself (1e-3 of its velocity and more).
+#include <gtest/gtest.h>
+
+#include "coupling/particles_setup.hpp"
+#include "support/mpi_fields.hpp"
+#include "support/particle_gather.hpp"
+
+namespace turbid {
+namespace {
+
+std::string two_way_case(const std::string& ranks) {
+  return R"(
+[domain]
+length = [0.02, 0.02, 0.02]
+gravity = 9.81
+[grid]
+cells = [12, 12, 12]
+ranks = )" + ranks + R"(
+[time]
+end = 1.0
+[les]
+model = "smagorinsky"
+[boundary]
+x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+y_lo = { type = "wall" }
+y_hi = { type = "free_slip" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[particles]
+coupling = "two_way"
+[[particles.materials]]
+density = 2500.0
+youngs_modulus = 5e6
+[[particles.injection]]
+min = [0.0, 0.006, 0.0]
+max = [0.02, 0.016, 0.02]
+velocity = [0.3, 0.0, 0.2]
+count = 60
+diameter = 1e-3
+)";
+}
+
+struct Run {
+  std::unique_ptr<Simulation> sim;
+  Config cfg;
+};
+
+Run run(const std::string& ranks, MPI_Comm comm) {
+  toml::table doc = toml::parse(two_way_case(ranks));
+  Run r;
+  r.cfg = parse_config(doc);
+  const FlowParticles fp = read_flow_particles(doc, r.cfg);
+  Log log;
+  log.quiet = true;
+  r.sim = make_simulation(r.cfg, comm, log);
+  Simulation& s = *r.sim;
+  s.particles = make_flow_particles(fp, s.decomp, s.grid);
+  couple_to_fluid(*s.particles, s.grid, s.decomp, s.st.u, s.st.v, s.st.w, r.cfg.density, r.cfg.nu * r.cfg.density);
+  s.particles->dem->initialize();
+  for (int n = 0; n < 10; ++n) {
+    start_particle_source(*s.particles);
+    s.particles->dem->advance(2e-3);
+    finish_particle_source(*s.particles, s.grid, s.decomp, r.cfg.density, 2e-3);
+    advance(s, 2e-3);
+  }
+  return r;
+}
+
+void compare(const std::string& ranks) {
+  const Run par = run(ranks, MPI_COMM_WORLD), ser = run("[1, 1]", MPI_COMM_SELF);
+  double fluid = 0;
+  for (auto f : {&FlowState::u, &FlowState::v, &FlowState::w})
+    fluid = std::max(fluid, testing::max_rel_diff(testing::gather(*ser.sim, ser.sim->st.*f),
+                                                  testing::gather(*par.sim, par.sim->st.*f)));
+  const auto a = testing::gather_positions(*par.sim->particles->dem, true);
+  const auto b = testing::gather_positions(*ser.sim->particles->dem, true);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (const auto& [id, x] : a) worst = std::max(worst, norm(x - b.at(id)));
+  // The water moved by the particles: its largest speed against the particles' initial speed.
+  double umax = 0;
+  for (double q : testing::gather(*ser.sim, ser.sim->st.u)) umax = std::max(umax, std::abs(q));
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("two-way, grid.ranks = %s: water %.2e relative, particles %.2e m; water speed up to %.3g m/s\n",
+                ranks.c_str(), fluid, worst, umax);
+  EXPECT_GT(umax, 1e-3);
+  EXPECT_LT(fluid, 1e-10);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(TwoWayMpi, XSplitMatchesOneRank) { compare("[2, 1]"); }
+TEST(TwoWayMpi, ZSplitMatchesOneRank) { compare("[1, 2]"); }
+
+}  // namespace
+}  // namespace turbid
