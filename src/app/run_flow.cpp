@@ -431,7 +431,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     write_snapshot(sim, dir, prog.snapshots_written++, snaps);
     prog.snapshot_files = snaps.entries;
     if (particle_writer) {  // particles.pvd beside fields.pvd, at the same times
-      particle_writer->write(dem->particles(), sim.st.time);
+      const bool coupled = particle_case->coupling != "none";
+      particle_writer->write(dem->particles(), sim.st.time, coupled ? &dem->fluid() : nullptr, cfg.nu);
       prog.particle_snapshot_files = particle_writer->index();
     }
     snapshot_step = sim.st.step;

@@ -127,4 +127,20 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
   }
 }
 
+void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p) {
+  std::fill(eps_p.a.begin(), eps_p.a.end(), 0.0);
+  for (size_t i = 0; i < p.n_local; ++i) {
+    const NodeBrackets b = brackets_at(g, d, p.pos[i]);
+    const Bracket xc = inside(b.xc, d.i0, 0, g.nx - 1, d.periodic_x), zc = inside(b.zc, d.k0, 0, g.nz - 1, d.periodic_z);
+    const Bracket yc = inside(b.yc, 0, 0, g.ny - 1, false);
+    spread(eps_p, xc, yc, zc, 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]);
+  }
+  reverse_halo_sum(d, eps_p);
+  for (int k = 0; k < d.nzl; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      const double inv_volume = 1.0 / (g.dx * g.dyf[j] * g.dz);
+      for (int i = 0; i < d.nxl; ++i) eps_p(i, j, k) *= inv_volume;
+    }
+}
+
 }  // namespace turbid

@@ -58,4 +58,10 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
 void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const std::vector<Vec3>& impulse, Field& su,
                       Field& sv, Field& sw);
 
+// The particles' volume fraction in each cell of this rank's block (collective): each particle's
+// volume spread onto the cell centres around it with the interpolation's weights (centres
+// beyond a wall or an open face give their share to the one inside), ghost contributions handed
+// to their owners, divided by the cell volume. eps_p: a field of the fluid's layout.
+void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p);
+
 }  // namespace turbid

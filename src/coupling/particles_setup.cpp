@@ -124,6 +124,7 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
         ps.sw(i, j, k) *= cu;
       }
     }
+  for (Field* s : {&ps.su, &ps.sv, &ps.sw}) exchange_halo(d, *s);  // ghosts for the output's averages
 }
 
 double particle_dt_limit(const DemSystem& dem, const Grid& g) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "coupling/fluid_forces.hpp"
 #include "io/run_dir.hpp"
 
 namespace turbid {
@@ -56,6 +57,27 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
   arrays.push_back(std::move(p));
   arrays.push_back(std::move(nut));
   for (auto& a : sc) arrays.push_back(std::move(a));
+  if (sim.particles) {
+    // The particles as the grid sees them: volume fraction, and (two-way) their force on the
+    // water over the last step per unit mass of water [m/s2], averaged to the cell centres.
+    Field eps(nx, ny, nz, g.ng);
+    particle_volume_fraction(g, d, sim.particles->dem->particles(), eps);
+    Array ep{"particle_volume_fraction", 1, std::vector<float>(ncell)};
+    Array pf{"particle_force", 3, std::vector<float>(3 * ncell)};
+    const ParticleSystem& ps = *sim.particles;
+    q = 0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i, ++q) {
+          ep.data[q] = float(eps(i, j, k));
+          if (!ps.two_way) continue;
+          pf.data[3 * q] = float(0.5 * (ps.su(i, j, k) + ps.su(i - 1, j, k)));
+          pf.data[3 * q + 1] = float(0.5 * (ps.sv(i, j, k) + ps.sv(i, j - 1, k)));
+          pf.data[3 * q + 2] = float(0.5 * (ps.sw(i, j, k) + ps.sw(i, j, k - 1)));
+        }
+    arrays.push_back(std::move(ep));
+    if (ps.two_way) arrays.push_back(std::move(pf));
+  }
 
   std::vector<float> xs(nx + 1), ys(ny + 1), zs(nz + 1);
   for (int i = 0; i <= nx; ++i) xs[i] = float((d.i0 + i) * g.dx);

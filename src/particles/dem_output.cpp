@@ -1,5 +1,6 @@
 #include "particles/dem_output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -38,7 +39,7 @@ std::string snap_name(int n, int r) {
 }
 }  // namespace
 
-void ParticleWriter::write(const ParticleStore& p, double time) {
+void ParticleWriter::write(const ParticleStore& p, double time, const FluidRelaxation* fluid, double nu) {
   const size_t n = p.n_local;
   std::vector<double> pts(3 * n), vel(3 * n), om(3 * n), dia(n), age(n);
   std::vector<int64_t> id(n);
@@ -60,6 +61,22 @@ void ParticleWriter::write(const ParticleStore& p, double time) {
                                    make_array("diameter", "Float64", 1, dia), make_array("age", "Float64", 1, age),
                                    make_array("id", "Int64", 1, id),          make_array("material", "Int32", 1, mat),
                                    make_array("weight", "Float32", 1, w)};
+  if (fluid && fluid->rate.size() == n) {
+    std::vector<double> uf(3 * n), slip(3 * n), drag(3 * n), re(n);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 s = fluid->u_fluid[i] - p.vel[i];
+      for (int k = 0; k < 3; ++k) {
+        uf[3 * i + k] = fluid->u_fluid[i][k];
+        slip[3 * i + k] = s[k];
+        drag[3 * i + k] = p.mass(i) * fluid->rate[i] * s[k];
+      }
+      re[i] = nu > 0 ? norm(s) * 2 * p.radius[i] / std::cbrt(static_cast<double>(p.weight[i])) / nu : 0.0;
+    }
+    point_data.push_back(make_array("fluid_velocity", "Float64", 3, uf));
+    point_data.push_back(make_array("slip_velocity", "Float64", 3, slip));
+    point_data.push_back(make_array("drag_force", "Float64", 3, drag));
+    point_data.push_back(make_array("reynolds", "Float64", 1, re));
+  }
   const Array points = make_array("Points", "Float64", 3, pts);
   // Vertices: one per particle, so that ParaView shows points without a filter.
   std::vector<int64_t> conn(n), offs(n);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "particles/dem_system.hpp"
 #include "particles/particle_store.hpp"
 
 namespace turbid {
@@ -16,8 +17,10 @@ namespace turbid {
 class ParticleWriter {
  public:
   ParticleWriter(std::string run_dir, MPI_Comm comm);
-  // Writes the next snapshot (collective).
-  void write(const ParticleStore& p, double time);
+  // Writes the next snapshot (collective). With the fluid's action on the particles (coupling;
+  // arrays aligned with the store) it adds fluid_velocity, slip_velocity (fluid - particle),
+  // drag_force [N] and reynolds (|slip| d / nu, d the real diameter) to the fields.
+  void write(const ParticleStore& p, double time, const FluidRelaxation* fluid = nullptr, double nu = 0);
   // Continues the numbering and index of an earlier part of the run (a restart): count
   // snapshots written, index the (time, file) list of rank 0 (empty on the others).
   void resume(int count, std::vector<std::pair<double, std::string>> index) {

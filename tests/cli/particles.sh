@@ -118,6 +118,16 @@ print(f"  kinetic energy relative difference {rel:.2e}")
 assert rel < 1e-9, rel
 PY
 
+# ParaView output of a coupled run: the particles carry the fluid velocity at them, the slip,
+# the drag force and the particle Reynolds number; the grid the particle volume fraction and (two
+# way) the particles' force on the water.
+"$TURBID" run "$SRC/cases/settling_sphere/case.toml" -q --set particles.coupling=two_way --set time.end=0.005 \
+  --set output.snapshot_interval=0.0025 --set output.plots=false --output coupled >/dev/null 2>&1 || fail "two-way run"
+missing=""
+for a in fluid_velocity slip_velocity drag_force reynolds; do grep -aq "Name=\"$a\"" coupled/particles/snap_00002_r0.vtp || missing="$missing $a"; done
+for a in particle_volume_fraction particle_force; do grep -aq "Name=\"$a\"" coupled/fields/*00002*.vtr || missing="$missing $a"; done
+[ -z "$missing" ] && pass "coupled snapshots have the particle and grid coupling fields" || fail "snapshot arrays missing:$missing"
+
 # Bad input: a clear error naming the key, exit 2, no run folder.
 expect_status 2 "an injector outside the domain is refused" -- "$TURBID" run box.toml --set 'particles.injection.0.max=[0.05,0.012,0.02]' --output bad1
 expect_in_stderr "particles.injection[0].min"

@@ -7,6 +7,9 @@
 // water by the size of the source itself (1e-3 of its velocity and more).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "coupling/fluid_forces.hpp"
 #include "coupling/particles_setup.hpp"
 #include "support/mpi_fields.hpp"
 #include "support/particle_gather.hpp"
@@ -47,14 +50,14 @@ diameter = 1e-3
 )";
 }
 
-struct Run {
+struct CoupledRun {
   std::unique_ptr<Simulation> sim;
   Config cfg;
 };
 
-Run run(const std::string& ranks, MPI_Comm comm) {
+CoupledRun run(const std::string& ranks, MPI_Comm comm) {
   toml::table doc = toml::parse(two_way_case(ranks));
-  Run r;
+  CoupledRun r;
   r.cfg = parse_config(doc);
   const FlowParticles fp = read_flow_particles(doc, r.cfg);
   Log log;
@@ -74,7 +77,7 @@ Run run(const std::string& ranks, MPI_Comm comm) {
 }
 
 void compare(const std::string& ranks) {
-  const Run par = run(ranks, MPI_COMM_WORLD), ser = run("[1, 1]", MPI_COMM_SELF);
+  const CoupledRun par = run(ranks, MPI_COMM_WORLD), ser = run("[1, 1]", MPI_COMM_SELF);
   double fluid = 0;
   for (auto f : {&FlowState::u, &FlowState::v, &FlowState::w})
     fluid = std::max(fluid, testing::max_rel_diff(testing::gather(*ser.sim, ser.sim->st.*f),
@@ -95,6 +98,31 @@ void compare(const std::string& ranks) {
   EXPECT_GT(umax, 1e-3);
   EXPECT_LT(fluid, 1e-10);
   EXPECT_LT(worst, 1e-12);
+}
+
+// The volume fraction on the grid holds the particles' volume: sum of eps_p times cell volume
+// over all ranks equals the sum of the particles' volumes to round-off (1e-12), and agrees with
+// the 1-rank field to 1e-12.
+TEST(TwoWayMpi, VolumeFractionHoldsTheParticlesVolume) {
+  const CoupledRun par = run("[2, 1]", MPI_COMM_WORLD), ser = run("[1, 1]", MPI_COMM_SELF);
+  for (const CoupledRun* r : {&par, &ser}) {
+    const Simulation& s = *r->sim;
+    const Grid& g = s.grid;
+    Field eps(s.decomp.nxl, g.ny, s.decomp.nzl, g.ng);
+    particle_volume_fraction(g, s.decomp, s.particles->dem->particles(), eps);
+    double grid_volume = 0, particle_volume = 0;
+    for (int k = 0; k < s.decomp.nzl; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < s.decomp.nxl; ++i) grid_volume += eps(i, j, k) * g.dx * g.dyf[j] * g.dz;
+    const ParticleStore& p = s.particles->dem->particles();
+    for (size_t i = 0; i < p.n_local; ++i) particle_volume += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+    EXPECT_NEAR(global_sum(s.decomp, grid_volume) / global_sum(s.decomp, particle_volume), 1.0, 1e-12);
+    if (r == &par) {
+      Field e1(ser.sim->decomp.nxl, g.ny, ser.sim->decomp.nzl, g.ng);
+      particle_volume_fraction(g, ser.sim->decomp, ser.sim->particles->dem->particles(), e1);
+      EXPECT_LT(testing::max_rel_diff(testing::gather(*ser.sim, e1), testing::gather(s, eps)), 1e-12);
+    }
+  }
 }
 
 TEST(TwoWayMpi, XSplitMatchesOneRank) { compare("[2, 1]"); }
