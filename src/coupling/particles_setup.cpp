@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <variant>
 
 #include "core/config_reader.hpp"
 #include "coupling/fluid_forces.hpp"
@@ -28,6 +30,28 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
+  if (fp.coupling == "two_way") {
+    // The transfer to the grid puts a particle's force (and volume) on the 8 nodes around its
+    // centre: a particle larger than a cell would load a few nodes with more than they hold.
+    const std::vector<double> yf =
+        c.stretching == "faces" ? c.y_faces : stretched_faces(c.stretching, c.ny, c.ly, c.stretch_beta);
+    double h = std::min(c.lx / c.nx, c.nz > 1 ? c.lz / c.nz : c.lx / c.nx);
+    for (int j = 0; j < c.ny; ++j) h = std::min(h, yf[size_t(j + 1)] - yf[size_t(j)]);
+    auto injectors = d.tables("injection");
+    for (size_t k = 0; k < fp.dem.injectors.size(); ++k) {
+      const InjectorSpec& j = fp.dem.injectors[k];
+      const double dp = std::cbrt(j.parcel) * max_diameter(j.size);
+      if (dp > h) {
+        char b[400];
+        std::snprintf(b, sizeof b,
+                      "a particle of %.4g m (simulated diameter, parcel included) is larger than the smallest cell, "
+                      "%.4g m; the two-way transfer spreads a particle over the 8 velocity nodes around its centre, "
+                      "which needs diameters <= the cell size: use smaller particles or parcels, or a coarser grid",
+                      dp, h);
+        injectors[k].fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max", b);
+      }
+    }
+  }
   d.finish();
   dem_time_step(fp.dem, "particles.dt");
   return fp;

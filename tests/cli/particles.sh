@@ -140,6 +140,10 @@ expect_status 2 "a process grid too fine for the particles' halo is refused" -- 
   --set particles.injection.0.count=5 --output bad2
 expect_in_stderr "grid.ranks"
 [ ! -e bad2 ] && pass "nothing written" || fail "bad2 was created"
+expect_status 2 "two-way particles larger than a cell are refused" -- "$TURBID" check "$SRC/cases/settling_sphere/case.toml" \
+  --set particles.coupling=two_way --set particles.injection.0.diameter=2e-3
+expect_in_stderr "particles.injection[0].diameter"
+expect_in_stderr "larger than the smallest cell"
 sed 's/^\[particles\]/[dem]/; s/particles\./dem./' box.toml > dem_in_flow.toml
 expect_status 2 "a [dem] table in a flow case is refused" -- "$TURBID" check dem_in_flow.toml
 expect_in_stderr "[particles]"

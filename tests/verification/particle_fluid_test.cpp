@@ -197,6 +197,7 @@ gravity = 0.0
 [grid]
 cells = [12, 12, 12]
 stretching = "tanh_both"
+beta = 1.0
 [time]
 end = 1.0
 [les]
@@ -217,8 +218,8 @@ youngs_modulus = 5e6
 min = [0.0, 0.006, 0.0]
 max = [0.02, 0.014, 0.02]
 velocity = [0.3, 0.05, 0.1]
-count = 60
-diameter = 1e-3
+count = 150
+diameter = 0.6e-3
 )";
   toml::table doc = toml::parse(text);
   const Config c = parse_config(doc);
