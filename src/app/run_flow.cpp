@@ -476,7 +476,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
     if (dem) {  // DEM sub-steps over the fluid step, feeling the fluid at t; their reaction (two-way)
-      start_particle_source(*sim.particles);
+      start_particle_source(*sim.particles, g, sim.decomp);
       dem->advance(dt);
       finish_particle_source(*sim.particles, g, sim.decomp, cfg.density, dt);
     }

@@ -8,8 +8,14 @@
 
 namespace turbid {
 
-double SchillerNaumannDrag::factor(double re) const {
+double SchillerNaumannDrag::factor(double re, double) const {
   return re > 0 ? SchillerNaumann::drag_coefficient(re) * re / 24.0 : 1.0;
+}
+
+double GidaspowDrag::factor(double re, double eps) const {
+  eps = std::clamp(eps, eps_min, 1.0);
+  if (eps < eps_switch) return 150.0 * (1.0 - eps) / (18.0 * eps) + 1.75 * re / 18.0;
+  return SchillerNaumannDrag{}.factor(eps * re, 1.0) * std::pow(eps, -2.65);
 }
 
 namespace {
@@ -87,6 +93,11 @@ void spread(Field& f, const Bracket& x, const Bracket& y, const Bracket& z, doub
 
 }  // namespace
 
+double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3& x) {
+  const NodeBrackets b = brackets_at(*f.grid, *f.decomp, x);
+  return trilinear(c, b.xc, b.yc, b.zc);
+}
+
 Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x) {
   const Grid& g = *f.grid;
   const NodeBrackets b = brackets_at(g, *f.decomp, x);
@@ -120,7 +131,8 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     const double d = 2.0 * p.radius[i] / std::cbrt(static_cast<double>(p.weight[i]));  // a real particle's
     const Vec3 uf = fluid_velocity_at(f, p.pos[i]);
     const double re = norm(uf - p.vel[i]) * d / nu;
-    const double factor = std::visit([re](const auto& law) { return law.factor(re); }, f.drag);
+    const double eps = f.volume_fraction ? 1.0 - interpolate_centres(f, *f.volume_fraction, p.pos[i]) : 1.0;
+    const double factor = std::visit([re, eps](const auto& law) { return law.factor(re, eps); }, f.drag);
     r.u_fluid[i] = uf;
     r.rate[i] = 18.0 * f.mu * factor / (rho_p * d * d);
     r.accel[i] = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
@@ -136,11 +148,34 @@ void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStor
     spread(eps_p, xc, yc, zc, 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]);
   }
   reverse_halo_sum(d, eps_p);
+  const int ng = g.ng;
   for (int k = 0; k < d.nzl; ++k)
     for (int j = 0; j < g.ny; ++j) {
       const double inv_volume = 1.0 / (g.dx * g.dyf[j] * g.dz);
       for (int i = 0; i < d.nxl; ++i) eps_p(i, j, k) *= inv_volume;
     }
+  // Ghosts: the neighbour's cells across a rank or periodic face; beyond a wall or an open face
+  // the cell next to it (zero gradient), so that interpolation next to a bed sees the bed.
+  for (int k = 0; k < d.nzl; ++k)
+    for (int i = 0; i < d.nxl; ++i)
+      for (int m = 1; m <= ng; ++m) {
+        eps_p(i, -m, k) = eps_p(i, 0, k);
+        eps_p(i, g.ny - 1 + m, k) = eps_p(i, g.ny - 1, k);
+      }
+  exchange_halo_x(d, eps_p);
+  for (int k = 0; k < d.nzl; ++k)
+    for (int j = -ng; j < g.ny + ng; ++j)
+      for (int m = 1; m <= ng; ++m) {
+        if (!d.periodic_x && d.owns_west_boundary()) eps_p(-m, j, k) = eps_p(0, j, k);
+        if (!d.periodic_x && d.owns_east_boundary()) eps_p(d.nxl - 1 + m, j, k) = eps_p(d.nxl - 1, j, k);
+      }
+  exchange_halo_z(d, eps_p);
+  for (int m = 1; m <= ng; ++m)
+    for (int j = -ng; j < g.ny + ng; ++j)
+      for (int i = -ng; i < d.nxl + ng; ++i) {
+        if (!d.periodic_z && d.owns_south_boundary()) eps_p(i, j, -m) = eps_p(i, j, 0);
+        if (!d.periodic_z && d.owns_north_boundary()) eps_p(i, j, d.nzl - 1 + m) = eps_p(i, j, d.nzl - 1);
+      }
 }
 
 }  // namespace turbid

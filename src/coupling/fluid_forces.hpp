@@ -21,13 +21,29 @@
 
 namespace turbid {
 
+// Each law: the correction f(Re, eps) of the Stokes drag of one particle, F = 3 pi mu d f (u - v),
+// at particle Reynolds number Re = rho_f |u - v| d / mu and fluid fraction eps around it.
 struct StokesDrag {
-  double factor(double) const { return 1.0; }
+  double factor(double, double) const { return 1.0; }
 };
-struct SchillerNaumannDrag {
-  double factor(double re) const;
+struct SchillerNaumannDrag {  // an isolated sphere
+  double factor(double re, double) const;
 };
-using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag>;
+// Gidaspow (1994, Multiphase Flow and Fluidization, Academic Press), the dense-bed drag of
+// DESIGN.md and the 3-D form of the seed paper's plug model (eq. 32-38): with the momentum
+// exchange coefficient beta and F = beta V_p (u - v) / (1 - eps),
+//   eps < 0.8: Ergun (1952):  beta = 150 (1 - eps)^2 mu / (eps d^2) + 1.75 (1 - eps) rho |u - v| / d,
+//              f = 150 (1 - eps) / (18 eps) + 1.75 Re / 18;
+//   eps >= 0.8: Wen & Yu (1966): beta = 3/4 C_D eps (1 - eps) rho |u - v| eps^-2.65 / d,
+//              C_D = 24 / (eps Re) (1 + 0.15 (eps Re)^0.687) (0.44 above eps Re = 1000),
+//              f = C_D eps Re / 24 eps^-2.65, which is Schiller-Naumann as eps -> 1.
+// The fluid fraction is held at or above eps_min (the bed's loosest packing is near 0.36-0.4;
+// below it the interpolated fraction reflects the kernel, not the packing).
+struct GidaspowDrag {
+  static constexpr double eps_switch = 0.8, eps_min = 0.3;
+  double factor(double re, double eps) const;
+};
+using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag, GidaspowDrag>;
 
 // The fluid as the particles see it over one fluid step: velocity fields with valid ghosts (one
 // layer around the block is enough), density, dynamic viscosity, gravity.
@@ -38,6 +54,9 @@ struct FluidAtParticles {
   double rho = 998.2, mu = 1.002e-3;
   Vec3 gravity{0, -9.81, 0};
   DragLaw drag = SchillerNaumannDrag{};
+  // The particles' volume fraction at the cell centres, ghosts valid (null: eps = 1 everywhere);
+  // the dense-bed drag reads the fluid fraction 1 - eps_p at each particle from it.
+  const Field* volume_fraction = nullptr;
 };
 
 // The fluid velocity at x (global coordinates, inside this rank's block or at most a cell beyond
@@ -45,6 +64,9 @@ struct FluidAtParticles {
 // and at y, z centres; v on y faces; w on z faces), the stretched y included. At a wall the
 // ghost nodes carry the boundary condition (no slip: zero at the wall).
 Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x);
+
+// A cell-centred field (ghosts valid) at x, by the same trilinear interpolation.
+double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3& x);
 
 // Fills r (sized n_local) for the local particles of p.
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r);
@@ -61,7 +83,8 @@ void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const s
 // The particles' volume fraction in each cell of this rank's block (collective): each particle's
 // volume spread onto the cell centres around it with the interpolation's weights (centres
 // beyond a wall or an open face give their share to the one inside), ghost contributions handed
-// to their owners, divided by the cell volume. eps_p: a field of the fluid's layout.
+// to their owners, divided by the cell volume; ghosts filled (the neighbour's cells, or the
+// nearest cell beyond a wall or an open face). eps_p: a field of the fluid's layout.
 void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p);
 
 }  // namespace turbid

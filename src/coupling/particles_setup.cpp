@@ -26,7 +26,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
   fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way"});
-  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes"});
+  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow"});
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
@@ -117,6 +117,12 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.mu = mu;
   f.gravity = ps.setup.dem.settings.gravity;
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
+  if (ps.setup.drag == "gidaspow") {
+    f.drag = GidaspowDrag{};
+    ps.dense = true;
+    ps.eps_p = Field(d.nxl, g.ny, d.nzl, g.ng);
+    f.volume_fraction = &ps.eps_p;
+  }
   DemSystem::ReactionHook reaction;
   if (ps.setup.coupling == "two_way") {
     ps.two_way = true;
@@ -129,7 +135,8 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
 }
 
-void start_particle_source(ParticleSystem& ps) {
+void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d) {
+  if (ps.dense) particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p);
   if (!ps.two_way) return;
   for (Field* s : {&ps.su, &ps.sv, &ps.sw}) std::fill(s->a.begin(), s->a.end(), 0.0);
 }

@@ -56,6 +56,10 @@ struct ParticleSystem {
   // tendencies by advance() (solver/step.cpp), cleared by the next DEM advance.
   bool two_way = false;
   Field su, sv, sw;
+  // Dense-bed drag (drag = "gidaspow"): the particles' volume fraction, formed at the start of
+  // each fluid step by start_particle_source, read at the particles by the drag.
+  bool dense = false;
+  Field eps_p;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -69,8 +73,9 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
 // "two_way" the drag's reaction is gathered into ps.su, sv, sw.
 void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
                      double rho, double mu);
-// Before the DEM advance of a fluid step: clears the reaction fields (two-way coupling).
-void start_particle_source(ParticleSystem& ps);
+// Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
+// clears the reaction fields (two-way coupling). Collective.
+void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d);
 // After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
 // turns momentum into acceleration: / (rho * node volume * dt).
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt);

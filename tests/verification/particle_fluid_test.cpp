@@ -141,7 +141,7 @@ TEST(ParticleFluid, SchillerNaumannTerminalVelocityAndHistory) {
   const double gp = kG * (1 - kRho / kRhoP);
   auto accel = [&](double v) {
     const double re = std::abs(v) * kD / kNu;
-    return -gp - 18 * mu * SchillerNaumannDrag{}.factor(re) / (kRhoP * kD * kD) * v;
+    return -gp - 18 * mu * SchillerNaumannDrag{}.factor(re, 1.0) / (kRhoP * kD * kD) * v;
   };
   const double tau = kRhoP * kD * kD / (18 * mu), t_end = 20 * tau;
   double v_ref = 0, t_ref = 0, worst = 0;
@@ -245,7 +245,7 @@ diameter = 0.6e-3
   const auto x0 = momentum(0), z0 = momentum(2);
   const double dt = 2e-3;
   for (int n = 0; n < 40; ++n) {
-    start_particle_source(*sim->particles);
+    start_particle_source(*sim->particles, g, sim->decomp);
     dem.advance(dt);
     finish_particle_source(*sim->particles, g, sim->decomp, c.density, dt);
     advance(*sim, dt);
@@ -258,6 +258,54 @@ diameter = 0.6e-3
   EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
   EXPECT_LT(ex, 1e-12);
   EXPECT_LT(ez, 1e-12);
+}
+
+}  // namespace
+}  // namespace turbid
+
+namespace turbid {
+namespace {
+
+// The dense-bed drag (Gidaspow: Ergun below a fluid fraction of 0.8, Wen-Yu above) against its
+// formulas by hand, Schiller-Naumann in the dilute limit, and read by the coupling at a particle
+// from the volume-fraction field.
+TEST(ParticleFluid, GidaspowDragFactor) {
+  const GidaspowDrag law;
+  // Ergun, eps = 0.5, Re = 2: 150 (1 - eps) / (18 eps) + 1.75 Re / 18
+  EXPECT_NEAR(law.factor(2.0, 0.5), 8.527777777777779, 1e-13);
+  // Wen-Yu, eps = 0.9, Re = 2: (1 + 0.15 (eps Re)^0.687) eps^-2.65
+  EXPECT_NEAR(law.factor(2.0, 0.9), 1.6190544619743596, 1e-13);
+  // the dilute limit is the isolated sphere's law
+  for (double re : {0.0, 0.1, 5.0, 300.0, 2000.0})
+    EXPECT_DOUBLE_EQ(law.factor(re, 1.0), SchillerNaumannDrag{}.factor(re, 1.0));
+  // below eps_min the fraction is held at eps_min
+  EXPECT_DOUBLE_EQ(law.factor(1.0, 0.1), law.factor(1.0, GidaspowDrag::eps_min));
+  // more particles around, more drag
+  EXPECT_GT(law.factor(1.0, 0.6), law.factor(1.0, 0.85));
+}
+
+TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
+  Sphere s = release("stokes");  // a particle at rest in still water
+  const Grid& g = s.sim->grid;
+  Field eps(g.nx, g.ny, g.nz, g.ng, 0.4);  // a packing of 40 % solids everywhere, ghosts included
+  FluidAtParticles f;
+  f.grid = &g;
+  f.decomp = &s.sim->decomp;
+  f.u = &s.sim->st.u;
+  f.v = &s.sim->st.v;
+  f.w = &s.sim->st.w;
+  f.rho = kRho;
+  f.mu = kNu * kRho;
+  f.drag = GidaspowDrag{};
+  f.volume_fraction = &eps;
+  const ParticleStore& p = s.dem->particles();
+  ParticleStore at_rest = p;
+  at_rest.vel[0] = {};
+  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}};
+  fluid_relaxation(f, at_rest, r);
+  // Re = 0, eps = 0.6: f = 150 * 0.4 / (18 * 0.6)
+  const double want = 18 * f.mu * 5.555555555555556 / (kRhoP * kD * kD);
+  EXPECT_NEAR(r.rate[0] / want, 1.0, 1e-12);
 }
 
 }  // namespace
