@@ -31,6 +31,7 @@ rho_p = p["materials"][0]["density"]
 d = p["injection"][0]["diameter"]
 mu = nu * rho
 law = p["drag"]
+inertia = rho_p / (rho_p + p["added_mass"] * rho)  # added mass: m / (m + C_A m_fluid)
 
 
 def factor(re):  # drag correction f = C_D Re / 24
@@ -40,7 +41,7 @@ def factor(re):  # drag correction f = C_D Re / 24
 
 
 def accel(w):
-    return g * (1 - rho / rho_p) - 18 * mu * factor(w * d / nu) / (rho_p * d * d) * w
+    return inertia * (g * (1 - rho / rho_p) - 18 * mu * factor(w * d / nu) / (rho_p * d * d) * w)
 
 
 ref, w, tk = [], 0.0, 0.0

@@ -133,9 +133,14 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     const double re = norm(uf - p.vel[i]) * d / nu;
     const double eps = f.volume_fraction ? 1.0 - interpolate_centres(f, *f.volume_fraction, p.pos[i]) : 1.0;
     const double factor = std::visit([re, eps](const auto& law) { return law.factor(re, eps); }, f.drag);
+    const double inertia = rho_p / (rho_p + f.added_mass * f.rho);
     r.u_fluid[i] = uf;
-    r.rate[i] = 18.0 * f.mu * factor / (rho_p * d * d);
+    r.rate[i] = inertia * 18.0 * f.mu * factor / (rho_p * d * d);
     r.accel[i] = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
+    if (f.added_mass > 0) {
+      if (r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
+      r.inertia[i] = inertia;
+    }
   }
 }
 

@@ -3,15 +3,18 @@
 // velocity of the fluid at each particle, interpolated from the staggered grid, the drag towards
 // it and the buoyancy of the displaced water. Each local particle gets a FluidRelaxation entry
 // (particles/dem_system.hpp) that the DEM's kicks integrate exactly over a sub-step:
-//   dv/dt = F_contact/m + g (1 - rho_f/rho_p) + (u_f - v) / tau_p,
+//   (1 + C_A rho_f/rho_p) dv/dt = F_contact/m + g (1 - rho_f/rho_p) + (u_f - v) / tau_p,
 //   1/tau_p = 18 mu f(Re_p) / (rho_p d^2),  Re_p = rho_f |u_f - v| d / mu,
 // with f the drag law's correction of the Stokes drag 3 pi mu d |slip| (f = C_D Re / 24), d the
 // real diameter (a parcel of N real particles, simulated with diameter N^(1/3) d, relaxes as one
 // of them) and rho_p the particle density. Drag laws: Stokes (f = 1, eq. 8 of the seed paper) and
 // Schiller & Naumann (1933) (f = 1 + 0.15 Re^0.687 below Re = 1000, C_D = 0.44 above; eq. 43),
 // the laws of the Eulerian classes (sediment/settling.hpp).
-// The dynamic pressure gradient, added mass and lift are not included yet, and the particles do
-// not act back on the water (coupling = "one_way").
+// Added mass (coefficient C_A, 1/2 for a sphere): the particle accelerates with the water it
+// drags along, m + C_A rho_f V; with still surroundings every acceleration is scaled by
+// rho_p / (rho_p + C_A rho_f), which makes the Stokes relaxation time the seed paper's eq. 41,
+// (2 rho_p + rho_f) d^2 / (36 mu) for C_A = 1/2. (The water's own acceleration Du/Dt in the
+// added-mass force is left out.) The dynamic pressure gradient and lift are not included yet.
 #include <variant>
 
 #include "core/field.hpp"
@@ -54,6 +57,7 @@ struct FluidAtParticles {
   double rho = 998.2, mu = 1.002e-3;
   Vec3 gravity{0, -9.81, 0};
   DragLaw drag = SchillerNaumannDrag{};
+  double added_mass = 0.5;  // C_A: the particle drags C_A times its volume of water along
   // The particles' volume fraction at the cell centres, ghosts valid (null: eps = 1 everywhere);
   // the dense-bed drag reads the fluid fraction 1 - eps_p at each particle from it.
   const Field* volume_fraction = nullptr;

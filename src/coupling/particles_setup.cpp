@@ -27,6 +27,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   s.gravity = {g[0], g[1], g[2]};
   fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way"});
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow"});
+  fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
@@ -116,6 +117,7 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.rho = rho;
   f.mu = mu;
   f.gravity = ps.setup.dem.settings.gravity;
+  f.added_mass = ps.setup.added_mass;
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
   if (ps.setup.drag == "gidaspow") {
     f.drag = GidaspowDrag{};

@@ -32,6 +32,7 @@ struct FlowParticles {
   DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
   std::string coupling = "none";  // how particles and fluid act on each other: "none", "one_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
+  double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
 };
 
 // Reads and validates doc's [particles] against the flow configuration c (parse_config(doc)

@@ -18,7 +18,7 @@ namespace turbid {
 
 namespace {
 
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '2'};  // 2: with the fluid arrays
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '3'};  // 3: with the fluid arrays
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -64,6 +64,7 @@ void DemSystem::write_state(std::ostream& o) const {
   w.put_vec(fluid_.u_fluid);  // what the fluid did over the last kick (empty without coupling)
   w.put_vec(fluid_.accel);
   w.put_vec(fluid_.rate);
+  w.put_vec(fluid_.inertia);
   // The open contacts of the locals, seen from each of them (a pair of locals twice).
   std::vector<ContactRecord> rec;
   if (lists_valid_) {
@@ -167,6 +168,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     in.read_into(fluid.u_fluid);
     in.read_into(fluid.accel);
     in.read_into(fluid.rate);
+    in.read_into(fluid.inertia);
     std::vector<ContactRecord> rec;
     in.read_into(rec);
     for (size_t i = 0; i < n_total; ++i) r_max_ = std::max(r_max_, q.radius[i]);

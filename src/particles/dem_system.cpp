@@ -248,6 +248,7 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
     fluid_.u_fluid.assign(p_.n_local, Vec3{});
     fluid_.accel.assign(p_.n_local, Vec3{});
     fluid_.rate.assign(p_.n_local, 0.0);
+    fluid_.inertia.clear();  // the hook sizes it when it scales
     fluid_hook_(p_, fluid_);
     if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   }
@@ -273,11 +274,12 @@ void DemSystem::hand_over_impulses() {
 void DemSystem::kick(double h) {
   const Vec3 g = s_.gravity;
   if (fluid_hook_) {
-    const bool react = !fluid_.impulse.empty();
+    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
       const Vec3 v0 = p_.vel[i];
-      p_.vel[i] = relaxed_kick(v0, a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const double inertia = scaled ? fluid_.inertia[i] : 1.0;
+      p_.vel[i] = relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h);
       if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     }
@@ -311,11 +313,12 @@ double DemSystem::kick_drift(double h, double dt) {
   const Vec3 g = s_.gravity;
   double moved2 = 0;
   if (fluid_hook_) {
-    const bool react = !fluid_.impulse.empty();
+    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
       const Vec3 v0 = p_.vel[i];
-      p_.vel[i] = relaxed_kick(v0, a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const double inertia = scaled ? fluid_.inertia[i] : 1.0;
+      p_.vel[i] = relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h);
       if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.pos[i] += dt * p_.vel[i];

@@ -3,13 +3,14 @@
 //    (ghosts included) on a stretched grid are read back exactly at random points (trilinear
 //    interpolation is exact for linear fields): to 1e-12 relative.
 //  - A quartz sphere of 100 um released at rest in still water with Stokes drag follows
-//    v(t) = w_t (1 - exp(-t / tau)), w_t = g (rho_p - rho_f) d^2 / (18 mu), tau = rho_p d^2 / (18 mu):
+//    v(t) = w_t (1 - exp(-t / tau)), w_t = g (rho_p - rho_f) d^2 / (18 mu),
+//    tau = (rho_p + C_A rho_f) d^2 / (18 mu) (eq. 41 and 42 of the seed paper, C_A = 1/2 and 0):
 //    the DEM's kick integrates constant drag and buoyancy exactly, so to 1e-12 of w_t at every
 //    output, through 20 tau.
 //  - With Schiller-Naumann drag (Re_p ~ 0.6) the sphere reaches the law's terminal velocity
 //    (SchillerNaumann::terminal_velocity, a Newton solve of the force balance) to 1e-9, and its
 //    velocity history follows an RK4 solution of dv/dt = g' - v / tau(Re(v)) to the measured
-//    error of the drag rate frozen over each DEM step (measured 4.1e-6 of w_t, tolerance 2e-5).
+//    error of the drag rate frozen over each DEM step (measured 3.6e-6 of w_t, tolerance 2e-5).
 //  - In a uniform stream U along x, the sphere's horizontal velocity relaxes to U as
 //    U (1 - exp(-t / tau)) (Stokes), to 1e-12 of U.
 #include <gtest/gtest.h>
@@ -26,7 +27,7 @@ namespace {
 
 constexpr double kD = 100e-6, kRhoP = 2650.0, kRho = 998.2, kNu = 1.0e-6, kG = 9.81;
 
-std::string settling_case(const std::string& drag, double u0) {
+std::string settling_case(const std::string& drag, double u0, double added_mass = 0.5) {
   return R"(
 [domain]
 length = [0.004, 0.02, 0.004]
@@ -52,6 +53,7 @@ z_hi = { type = "periodic" }
 [particles]
 coupling = "one_way"
 drag = ")" + drag + R"("
+added_mass = )" + std::to_string(added_mass) + R"(
 [[particles.materials]]
 density = 2650.0
 youngs_modulus = 5e6
@@ -68,8 +70,8 @@ struct Sphere {
   DemSystem* dem = nullptr;
 };
 
-Sphere release(const std::string& drag, double u0 = 0.0) {
-  toml::table doc = toml::parse(settling_case(drag, u0));
+Sphere release(const std::string& drag, double u0 = 0.0, double added_mass = 0.5) {
+  toml::table doc = toml::parse(settling_case(drag, u0, added_mass));
   const Config c = parse_config(doc);
   const FlowParticles fp = read_flow_particles(doc, c);
   Log log;
@@ -118,9 +120,11 @@ TEST(ParticleFluid, InterpolationIsExactForLinearFields) {
   EXPECT_LT(worst, 1e-12);
 }
 
-TEST(ParticleFluid, StokesSettlingFromRest) {
-  Sphere s = release("stokes");
-  const double mu = kNu * kRho, tau = kRhoP * kD * kD / (18 * mu);
+// Stokes drag: tau = (2 rho_p + rho_f) d^2 / (36 mu) with the added mass of a sphere (C_A = 1/2,
+// the seed paper's eq. 41), rho_p d^2 / (18 mu) without (eq. 42).
+void stokes_settling(double added_mass) {
+  Sphere s = release("stokes", 0.0, added_mass);
+  const double mu = kNu * kRho, tau = (kRhoP + added_mass * kRho) * kD * kD / (18 * mu);
   const double wt = kG * (kRhoP - kRho) * kD * kD / (18 * mu);
   double worst = 0;
   for (int n = 1; n <= 40; ++n) {
@@ -129,21 +133,24 @@ TEST(ParticleFluid, StokesSettlingFromRest) {
     worst = std::max(worst, std::abs(v - (-wt * (1 - std::exp(-t / tau)))) / wt);
     EXPECT_NEAR(s.dem->particles().vel[0].x, 0.0, 1e-15);
   }
-  std::printf("Stokes settling: w_t = %.6g m/s, tau = %.4g s, largest error %.2e w_t over 20 tau\n", wt, tau, worst);
+  std::printf("Stokes settling, C_A = %g: w_t = %.6g m/s, tau = %.4g s, largest error %.2e w_t over 20 tau\n",
+              added_mass, wt, tau, worst);
   EXPECT_LT(worst, 1e-12);
 }
+TEST(ParticleFluid, StokesSettlingFromRest) { stokes_settling(0.5); }
+TEST(ParticleFluid, StokesSettlingWithoutAddedMass) { stokes_settling(0.0); }
 
 TEST(ParticleFluid, SchillerNaumannTerminalVelocityAndHistory) {
   Sphere s = release("schiller_naumann");
   const double mu = kNu * kRho;
   const double wt = SchillerNaumann{}.terminal_velocity({kD, kRhoP}, {kRho, mu, kG});
   // Reference: RK4 of dv/dt = g' - (18 mu f(Re) / (rho_p d^2)) v, 1e5 steps over the run.
-  const double gp = kG * (1 - kRho / kRhoP);
+  const double gp = kG * (1 - kRho / kRhoP), inertia = kRhoP / (kRhoP + 0.5 * kRho);
   auto accel = [&](double v) {
     const double re = std::abs(v) * kD / kNu;
-    return -gp - 18 * mu * SchillerNaumannDrag{}.factor(re, 1.0) / (kRhoP * kD * kD) * v;
+    return inertia * (-gp - 18 * mu * SchillerNaumannDrag{}.factor(re, 1.0) / (kRhoP * kD * kD) * v);
   };
-  const double tau = kRhoP * kD * kD / (18 * mu), t_end = 20 * tau;
+  const double tau = (kRhoP + 0.5 * kRho) * kD * kD / (18 * mu), t_end = 20 * tau;  // C_A = 1/2
   double v_ref = 0, t_ref = 0, worst = 0;
   const int per_output = 2500;
   for (int n = 1; n <= 40; ++n) {
@@ -161,13 +168,13 @@ TEST(ParticleFluid, SchillerNaumannTerminalVelocityAndHistory) {
   std::printf("Schiller-Naumann settling: terminal %.8g m/s (law %.8g, Re = %.3f), history error %.2e w_t, DEM dt %.3g s\n",
               v_end, wt, wt * kD / kNu, worst, s.dem->settings().dt);
   EXPECT_NEAR(v_end / wt, 1.0, 1e-9);
-  EXPECT_LT(worst, 2e-5);  // measured 4.1e-6 (the rate frozen over each DEM step of 7e-7 s)
+  EXPECT_LT(worst, 2e-5);  // measured 3.6e-6 (the rate frozen over each DEM step of 7e-7 s)
 }
 
 TEST(ParticleFluid, RelaxesToAUniformStream) {
   const double u0 = 0.05;
   Sphere s = release("stokes", u0);
-  const double tau = kRhoP * kD * kD / (18 * kNu * kRho);
+  const double tau = (kRhoP + 0.5 * kRho) * kD * kD / (18 * kNu * kRho);
   double worst = 0;
   for (int n = 1; n <= 20; ++n) {
     s.dem->advance(0.5 * tau);
@@ -301,7 +308,8 @@ TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
   const ParticleStore& p = s.dem->particles();
   ParticleStore at_rest = p;
   at_rest.vel[0] = {};
-  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}};
+  f.added_mass = 0.0;
+  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}, {}};
   fluid_relaxation(f, at_rest, r);
   // Re = 0, eps = 0.6: f = 150 * 0.4 / (18 * 0.6)
   const double want = 18 * f.mu * 5.555555555555556 / (kRhoP * kD * kD);
