@@ -269,7 +269,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   Simulation& sim = *sim_ptr;
   if (particle_case) {
     sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
-    couple_to_fluid(*sim.particles, sim.grid, sim.decomp, sim.st.u, sim.st.v, sim.st.w, cfg.density, cfg.nu * cfg.density);
+    couple_to_fluid(*sim.particles, sim.grid, sim.decomp, sim.st, cfg.density, cfg.nu * cfg.density);
   }
   DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
   RunProgress prog;

@@ -15,6 +15,11 @@
 // rho_p / (rho_p + C_A rho_f), which makes the Stokes relaxation time the seed paper's eq. 41,
 // (2 rho_p + rho_f) d^2 / (36 mu) for C_A = 1/2. (The water's own acceleration Du/Dt in the
 // added-mass force is left out.) The dynamic pressure gradient and lift are not included yet.
+// Sub-grid dispersion (sgs_dispersion): the velocity the particle sees is the resolved one plus
+// an unresolved part u' = sqrt(2 k / 3) xi, xi a standard normal vector drawn afresh each fluid
+// step, k = (nu_t / (C_k Delta))^2 the SGS kinetic energy of the eddy-viscosity closure
+// nu_t = C_k Delta sqrt(k) (Yoshizawa 1986, C_k = 0.094), Delta = (dx dy dz)^(1/3) at the
+// particle. xi is a hash of the particle's id and the step: the same on any rank layout.
 #include <variant>
 
 #include "core/field.hpp"
@@ -58,6 +63,10 @@ struct FluidAtParticles {
   Vec3 gravity{0, -9.81, 0};
   DragLaw drag = SchillerNaumannDrag{};
   double added_mass = 0.5;  // C_A: the particle drags C_A times its volume of water along
+  // Sub-grid dispersion (null: none): the SGS viscosity at the cell centres (ghosts valid) and
+  // the fluid step's number, which picks each particle's random sub-grid velocity.
+  const Field* nu_t = nullptr;
+  const long* step = nullptr;
   // The particles' volume fraction at the cell centres, ghosts valid (null: eps = 1 everywhere);
   // the dense-bed drag reads the fluid fraction 1 - eps_p at each particle from it.
   const Field* volume_fraction = nullptr;
@@ -71,6 +80,9 @@ Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x);
 
 // A cell-centred field (ghosts valid) at x, by the same trilinear interpolation.
 double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3& x);
+
+// The unresolved (sub-grid) velocity at particle id (sgs_dispersion), for fluid step `step`.
+Vec3 sgs_velocity(const FluidAtParticles& f, const Vec3& x, int64_t id, long step);
 
 // Fills r (sized n_local) for the local particles of p.
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r);

@@ -28,6 +28,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way"});
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
+  fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
@@ -105,15 +106,18 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
   return ps;
 }
 
-void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
-                     double rho, double mu) {
+void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const FlowState& st, double rho, double mu) {
   if (ps.setup.coupling == "none") return;
   FluidAtParticles f;
   f.grid = &g;
   f.decomp = &d;
-  f.u = &u;
-  f.v = &v;
-  f.w = &w;
+  f.u = &st.u;
+  f.v = &st.v;
+  f.w = &st.w;
+  if (ps.setup.sgs_dispersion) {
+    f.nu_t = &st.nu_t;
+    f.step = &st.step;
+  }
   f.rho = rho;
   f.mu = mu;
   f.gravity = ps.setup.dem.settings.gravity;

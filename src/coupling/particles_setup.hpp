@@ -22,6 +22,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "flow/state.hpp"
 #include "parallel/decomp.hpp"
 #include "particles/dem_config.hpp"
 #include "particles/dem_system.hpp"
@@ -33,6 +34,7 @@ struct FlowParticles {
   std::string coupling = "none";  // how particles and fluid act on each other: "none", "one_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
+  bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles
 };
 
 // Reads and validates doc's [particles] against the flow configuration c (parse_config(doc)
@@ -69,11 +71,10 @@ struct ParticleSystem {
 std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, const Decomp& d, const Grid& g);
 
 // With coupling "one_way" or "two_way", makes the fluid act on the particles: drag towards the
-// velocity of u, v, w (read at every DEM force evaluation, so they must hold the fluid at the
+// velocity of st.u, v, w (read at every DEM force evaluation, so they must hold the fluid at the
 // start of the fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water. With
 // "two_way" the drag's reaction is gathered into ps.su, sv, sw.
-void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& u, const Field& v, const Field& w,
-                     double rho, double mu);
+void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const FlowState& st, double rho, double mu);
 // Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
 // clears the reaction fields (two-way coupling). Collective.
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d);

@@ -65,7 +65,7 @@ CoupledRun run(const std::string& ranks, MPI_Comm comm) {
   r.sim = make_simulation(r.cfg, comm, log);
   Simulation& s = *r.sim;
   s.particles = make_flow_particles(fp, s.decomp, s.grid);
-  couple_to_fluid(*s.particles, s.grid, s.decomp, s.st.u, s.st.v, s.st.w, r.cfg.density, r.cfg.nu * r.cfg.density);
+  couple_to_fluid(*s.particles, s.grid, s.decomp, s.st, r.cfg.density, r.cfg.nu * r.cfg.density);
   s.particles->dem->initialize();
   for (int n = 0; n < 10; ++n) {
     start_particle_source(*s.particles, s.grid, s.decomp);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "coupling/fluid_forces.hpp"
@@ -79,8 +80,7 @@ Sphere release(const std::string& drag, double u0 = 0.0, double added_mass = 0.5
   Sphere s;
   s.sim = make_simulation(c, MPI_COMM_SELF, log);
   s.sim->particles = make_flow_particles(fp, s.sim->decomp, s.sim->grid);
-  couple_to_fluid(*s.sim->particles, s.sim->grid, s.sim->decomp, s.sim->st.u, s.sim->st.v, s.sim->st.w, kRho,
-                  kNu * kRho);
+  couple_to_fluid(*s.sim->particles, s.sim->grid, s.sim->decomp, s.sim->st, kRho, kNu * kRho);
   s.dem = s.sim->particles->dem.get();
   s.dem->initialize();
   return s;
@@ -235,7 +235,7 @@ diameter = 0.6e-3
   log.quiet = true;
   auto sim = make_simulation(c, MPI_COMM_SELF, log);
   sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
-  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st.u, sim->st.v, sim->st.w, c.density, c.nu * c.density);
+  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st, c.density, c.nu * c.density);
   DemSystem& dem = *sim->particles->dem;
   dem.initialize();
   const Grid& g = sim->grid;
@@ -314,6 +314,70 @@ TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
   // Re = 0, eps = 0.6: f = 150 * 0.4 / (18 * 0.6)
   const double want = 18 * f.mu * 5.555555555555556 / (kRhoP * kD * kD);
   EXPECT_NEAR(r.rate[0] / want, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace turbid
+
+namespace turbid {
+namespace {
+
+// Sub-grid dispersion: with a uniform SGS viscosity nu_t in still water, particles that relax
+// within the fluid step take the random sub-grid velocity of the LES closure, whose variance per
+// component is 2 k / 3, k = (nu_t / (C_k Delta))^2 (Yoshizawa, C_k = 0.094). Over 1000
+// particles the sample variance of the horizontal velocities must be within 15 % of it (the
+// standard error of a variance from 1000 normal samples is 4.5 %), their mean within 0.15 sigma,
+// and the draws of two steps uncorrelated (|r| < 0.13, 4 standard errors).
+TEST(ParticleFluid, SubgridDispersionHasTheClosuresVariance) {
+  std::string text = settling_case("stokes", 0.0);
+  text.replace(text.find("coupling = \"one_way\""), 20, "coupling = \"one_way\"\nsgs_dispersion = true");
+  text.replace(text.find("max = [0.002001, 0.015001, 0.002001]"), 36, "max = [0.004, 0.019, 0.004]\nmin = [0.0, 0.005, 0.0]");
+  text.replace(text.find("min = [0.002, 0.015, 0.002]"), 27, "");
+  text.replace(text.find("count = 1\n"), 10, "count = 1000\n");
+  text.replace(text.find("stretching = \"tanh_bottom\""), 26, "stretching = \"uniform\"");  // one Delta
+  text.replace(text.find("youngs_modulus = 5e6"), 20, "youngs_modulus = 5e5");  // a 3x longer DEM step
+  toml::table doc = toml::parse(text);
+  const Config c = parse_config(doc);
+  const FlowParticles fp = read_flow_particles(doc, c);
+  Log log;
+  log.quiet = true;
+  auto sim = make_simulation(c, MPI_COMM_SELF, log);
+  sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
+  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st, kRho, kNu * kRho);
+  const double nu_t = 1e-5;
+  std::fill(sim->st.nu_t.a.begin(), sim->st.nu_t.a.end(), nu_t);
+  const Grid& g = sim->grid;
+  DemSystem& dem = *sim->particles->dem;
+  dem.initialize();
+  std::vector<std::map<int64_t, Vec3>> draws;
+  for (int step = 1; step <= 2; ++step) {
+    sim->st.step = step;  // a new draw
+    dem.advance(15e-3);   // 8.6 relaxation times: the particles move with the water they see
+    std::map<int64_t, Vec3> v;
+    const ParticleStore& p = dem.particles();
+    for (size_t i = 0; i < p.n_local; ++i) v[p.id[i]] = p.vel[i];
+    draws.push_back(v);
+  }
+  ASSERT_EQ(draws[0].size(), 1000u);
+  const double delta = std::cbrt(g.dx * g.dyf[0] * g.dz);
+  const double sigma2 = 2.0 / 3.0 * std::pow(nu_t / (0.094 * delta), 2);
+  for (int comp : {0, 2}) {
+    double mean = 0, var = 0, cov = 0, var1 = 0;
+    for (const auto& [id, v] : draws[0]) mean += v[comp];
+    mean /= 1000;
+    for (const auto& [id, v] : draws[0]) {
+      var += (v[comp] - mean) * (v[comp] - mean);
+      cov += v[comp] * draws[1].at(id)[comp];
+      var1 += draws[1].at(id)[comp] * draws[1].at(id)[comp];
+    }
+    var /= 999;
+    const double r = cov / std::sqrt(var * 999 * var1);
+    std::printf("sub-grid dispersion, component %d: variance %.4g of 2k/3 = %.4g (ratio %.3f), mean %.2f sigma, "
+                "step-to-step correlation %.3f\n", comp, var, sigma2, var / sigma2, mean / std::sqrt(sigma2), r);
+    EXPECT_NEAR(var / sigma2, 1.0, 0.15);
+    EXPECT_LT(std::abs(mean) / std::sqrt(sigma2), 0.15);
+    EXPECT_LT(std::abs(r), 0.13);
+  }
 }
 
 }  // namespace
