@@ -338,14 +338,16 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   if (dem) {
     const DemCase& pc = particle_case->dem;
     const bool coupled = particle_case->coupling != "none";
-    const bool two_way = particle_case->coupling == "two_way";
+    const bool two_way = particle_case->coupling == "two_way" || particle_case->coupling == "four_way";
     log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, DEM step %.3g s (recommended "
              "<= %.3g s), coupling \"%s\" (%s)\n",
              pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, pc.settings.dt,
              pc.dt_recommended, particle_case->coupling.c_str(),
              !coupled  ? "gravity, contacts and walls; no fluid forces"
-             : two_way ? (particle_case->drag + " drag and buoyancy from the water, its reaction on the water").c_str()
-                       : (particle_case->drag + " drag and buoyancy from the water; the water does not feel them").c_str());
+             : two_way ? (particle_case->drag + " drag and buoyancy from the water, its reaction on the water" +
+                          (particle_case->coupling == "four_way" ? ", collisions" : ", no collisions between particles"))
+                             .c_str()
+                       : (particle_case->drag + " drag and buoyancy from the water; no reaction, no collisions").c_str());
   }
   const double div0 = sim.max_initial_scalar_divergence;
   log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");

@@ -25,14 +25,16 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   }
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
-  fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way"});
+  fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way", "four_way"});
+  // One- and two-way coupling leave out the collisions between particles (walls stay).
+  s.particle_contacts = fp.coupling == "none" || fp.coupling == "four_way";
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   read_dem_models(d, fp.dem);
-  if (fp.coupling == "two_way") {
+  if (fp.coupling == "two_way" || fp.coupling == "four_way") {
     // The transfer to the grid puts a particle's force (and volume) on the 8 nodes around its
     // centre: a particle larger than a cell would load a few nodes with more than they hold.
     const std::vector<double> yf =
@@ -130,7 +132,7 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
     f.volume_fraction = &ps.eps_p;
   }
   DemSystem::ReactionHook reaction;
-  if (ps.setup.coupling == "two_way") {
+  if (ps.setup.coupling == "two_way" || ps.setup.coupling == "four_way") {
     ps.two_way = true;
     for (Field* s : {&ps.su, &ps.sv, &ps.sw}) *s = Field(d.nxl, g.ny, d.nzl, g.ng);
     ParticleSystem* sys = &ps;

@@ -12,7 +12,9 @@
 //
 // coupling = "none": particles feel gravity, contacts and walls, not the fluid; "one_way": also
 // the fluid's drag and buoyancy (coupling/fluid_forces.hpp); "two_way": and the water feels the
-// drag's reaction, as a momentum source spread onto the velocity nodes around each particle.
+// drag's reaction, as a momentum source spread onto the velocity nodes around each particle;
+// "four_way": and the particles collide (contacts between particles; in one- and two-way
+// coupling they meet walls only).
 #include <mpi.h>
 
 #include <memory>
@@ -31,7 +33,7 @@ namespace turbid {
 
 struct FlowParticles {
   DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
-  std::string coupling = "none";  // how particles and fluid act on each other: "none", "one_way"
+  std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
   bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles

@@ -231,6 +231,12 @@ void DemSystem::rebuild() {
   exchange_ghosts(p_, part_, cutoff, ghosts_);
   bins_.build(grid_, p_, p_.n_total());
   build_pair_list(grid_, bins_, p_, s_.skin, pairs_);
+  if (!s_.particle_contacts) {  // particles meet walls only (one- and two-way coupling)
+    pairs_.offset.assign(p_.n_local + 1, 0);
+    pairs_.partner.clear();
+    pairs_.history.clear();
+    pairs_.touching.clear();
+  }
   build_wall_list(walls_, p_, s_.skin, wall_list_);
   records_.sort();
   history_.restore(p_, pairs_, wall_list_, records_);

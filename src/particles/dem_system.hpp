@@ -47,6 +47,7 @@ struct DemSettings {
   InteractionProps particle_props{}, wall_props{};
   std::vector<PlaneWall> patches;
   int px = 0, pz = 0;                    // process grid (0: automatic)
+  bool particle_contacts = true;         // false: particles touch walls only, not each other
 };
 
 // What the fluid does to each local particle over the next kick (filled by the coupling, see

@@ -37,7 +37,7 @@ y_hi = { type = "free_slip" }
 z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 [particles]
-coupling = "two_way"
+coupling = "four_way"  # two-way reaction and collisions
 [[particles.materials]]
 density = 2500.0
 youngs_modulus = 5e6

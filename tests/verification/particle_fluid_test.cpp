@@ -196,8 +196,10 @@ namespace {
 // conserve it), so the total of water and particles must stay at the particles' initial
 // momentum: to round-off (1e-12 of it) after 40 fluid steps, while the particles hand most of
 // it to the water.
-TEST(ParticleFluid, TwoWayCouplingConservesMomentum) {
-  const std::string text = R"(
+// With "four_way" the particles also collide (contacts conserve momentum too); with "two_way"
+// they do not touch each other (no particle contact in the whole run).
+void conserves_momentum(const std::string& coupling) {
+  std::string text = R"(
 [domain]
 length = [0.02, 0.02, 0.02]
 gravity = 0.0
@@ -217,7 +219,7 @@ y_hi = { type = "free_slip" }
 z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 [particles]
-coupling = "two_way"
+coupling = "COUPLING"
 [[particles.materials]]
 density = 2500.0
 youngs_modulus = 5e6
@@ -227,7 +229,14 @@ max = [0.02, 0.014, 0.02]
 velocity = [0.3, 0.05, 0.1]
 count = 150
 diameter = 0.6e-3
+[[particles.injection]]  # thrown against the first: collisions (four-way)
+min = [0.0, 0.006, 0.0]
+max = [0.02, 0.014, 0.02]
+velocity = [-0.1, -0.05, -0.05]
+count = 150
+diameter = 0.6e-3
 )";
+  text.replace(text.find("COUPLING"), 8, coupling);
   toml::table doc = toml::parse(text);
   const Config c = parse_config(doc);
   const FlowParticles fp = read_flow_particles(doc, c);
@@ -239,6 +248,7 @@ diameter = 0.6e-3
   DemSystem& dem = *sim->particles->dem;
   dem.initialize();
   const Grid& g = sim->grid;
+  long touches = 0;
   auto momentum = [&](int axis) {  // [water, particles], kg m/s
     double water = 0, grains = 0;
     const Field& f = axis == 0 ? sim->st.u : sim->st.w;
@@ -256,16 +266,24 @@ diameter = 0.6e-3
     dem.advance(dt);
     finish_particle_source(*sim->particles, g, sim->decomp, c.density, dt);
     advance(*sim, dt);
+    touches += dem.totals().contacts;
   }
   const auto x1 = momentum(0), z1 = momentum(2);
   const double ex = std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1];
   const double ez = std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1];
-  std::printf("two-way: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z)\n",
-              100 * x1[0] / x0[1], ex, ez);
+  std::printf("%s: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z), %ld contacts\n",
+              coupling.c_str(), 100 * x1[0] / x0[1], ex, ez, touches);
   EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
   EXPECT_LT(ex, 1e-12);
   EXPECT_LT(ez, 1e-12);
+  if (coupling == "two_way") {
+    EXPECT_EQ(touches, 0);
+  } else {
+    EXPECT_GT(touches, 0);
+  }
 }
+TEST(ParticleFluid, TwoWayCouplingConservesMomentum) { conserves_momentum("two_way"); }
+TEST(ParticleFluid, FourWayCouplingConservesMomentum) { conserves_momentum("four_way"); }
 
 }  // namespace
 }  // namespace turbid
