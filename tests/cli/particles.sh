@@ -132,7 +132,7 @@ for a in particle_volume_fraction particle_force; do grep -aq "Name=\"$a\"" coup
 expect_status 2 "an injector outside the domain is refused" -- "$TURBID" run box.toml --set 'particles.injection.0.max=[0.05,0.012,0.02]' --output bad1
 expect_in_stderr "particles.injection[0].min"
 [ ! -e bad1 ] && pass "nothing written" || fail "bad1 was created"
-expect_status 2 "a coupling the code does not have is refused" -- "$TURBID" check box.toml --set particles.coupling=four_way
+expect_status 2 "a coupling the code does not have is refused" -- "$TURBID" check box.toml --set particles.coupling=six_way
 expect_in_stderr "particles.coupling"
 expect_status 2 "a process grid too fine for the particles' halo is refused" -- \
   $MPIEXEC -n 2 "$TURBID" run box.toml --set 'domain.length=[0.004,0.03,0.02]' --set 'grid.ranks=[2,1]' \
