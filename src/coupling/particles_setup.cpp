@@ -1,6 +1,7 @@
 #include "coupling/particles_setup.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -33,7 +34,37 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
-  read_dem_models(d, fp.dem);
+  // Injectors at an inflow patch (mode = "inflow", face = "x_lo", ...): a patch injector over the
+  // face's inflow patch, a hair inside the domain, moving into it at the patch's inflow speed.
+  if (d.has("injection"))
+    for (TableReader& t : d.tables("injection")) {
+      const toml::node* mode = t.raw().get("mode");
+      if (!mode || mode->value_or(std::string()) != "inflow") continue;
+      const std::string face = t.choice("face", "x_lo", {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"});
+      int f = 0;
+      while (face_name(f) != face) ++f;
+      const Patch* patch = nullptr;
+      for (const Patch& p : c.faces[f].patches)
+        if (p.type == FaceType::Inflow && !patch) patch = &p;
+      if (!patch) t.fail("face", "boundary." + face + " has no inflow patch (type = \"inflow\" or a [[boundary." + face + ".patch]])");
+      const int axis = f / 2, ta = axis == 0 ? 1 : 0, tb = axis == 2 ? 1 : 2;
+      const double length[3] = {c.lx, c.ly, c.lz};
+      std::array<double, 3> lo{}, hi{}, vel{};
+      lo[ta] = std::max(0.0, patch->a[0]);
+      hi[ta] = std::min(length[ta], patch->a[1]);
+      lo[tb] = std::max(0.0, patch->b[0]);
+      hi[tb] = std::min(length[tb], patch->b[1]);
+      lo[axis] = hi[axis] = f % 2 == 0 ? 1e-9 * length[axis] : (1 - 1e-9) * length[axis];
+      vel[axis] = f % 2 == 0 ? patch->velocity : -patch->velocity;
+      // Given (a resolved configuration has them), they must be the patch's.
+      const std::pair<const char*, std::array<double, 3>> keys[3] = {{"min", lo}, {"max", hi}, {"velocity", vel}};
+      for (const auto& [key, value] : keys) {
+        if (t.has(key) && t.reals(key, {}, 3) != std::vector<double>(value.begin(), value.end()))
+          t.fail(key, "an inflow injector takes it from the inflow patch of boundary." + face + " (leave it out)");
+        t.raw().insert_or_assign(key, toml::array{value[0], value[1], value[2]});
+      }
+    }
+  read_dem_models(d, fp.dem, true);
   if (fp.coupling == "two_way" || fp.coupling == "four_way") {
     // The transfer to the grid puts a particle's force (and volume) on the 8 nodes around its
     // centre: a particle larger than a cell would load a few nodes with more than they hold.

@@ -54,7 +54,7 @@ double min_diameter(const SizeDistribution& s) {
 
 }  // namespace
 
-void read_dem_models(TableReader& d, DemCase& c) {
+void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
   DemSettings& s = c.settings;
   s.integrator = d.choice("integrator", "verlet", {"verlet", "euler"}) == "verlet" ? Integrator::velocity_verlet
                                                                                  : Integrator::euler;
@@ -110,7 +110,9 @@ void read_dem_models(TableReader& d, DemCase& c) {
   for (auto& t : d.tables("injection")) {
     InjectorSpec j;
     j.name = t.text("name", "injection" + std::to_string(in++));
-    const std::string mode = t.choice("mode", "region", {"region", "patch"});
+    const std::string mode =
+        flow_case ? t.choice("mode", "region", {"region", "patch", "inflow"}) : t.choice("mode", "region", {"region", "patch"});
+    if (mode == "inflow") t.leave_to_others("face");  // min, max, velocity filled from the face's patch
     j.lo = vec3(t.reals("min", {s.box_lo.x, s.box_lo.y, s.box_lo.z}, 3));
     j.hi = vec3(t.reals("max", {s.box_hi.x, s.box_hi.y, s.box_hi.z}, 3));
     int flat = 0;
@@ -120,7 +122,7 @@ void read_dem_models(TableReader& d, DemCase& c) {
       flat += j.hi[k] == j.lo[k];
     }
     if (mode == "region" && flat > 0) t.fail("max", "a region needs a positive extent in x, y and z (use mode = \"patch\" for a surface)");
-    if (mode == "patch" && flat != 1) t.fail("max", "a patch needs exactly one direction with min == max");
+    if (mode != "region" && flat != 1) t.fail("max", "a patch needs exactly one direction with min == max");
     j.velocity = vec3(t.reals("velocity", {0, 0, 0}, 3));
     const std::string mat = t.text("material", s.materials.front().name);
     auto it = std::find_if(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == mat; });

@@ -30,7 +30,8 @@ DemCase read_dem_case(toml::table& doc);
 // The keys a DEM-only [dem] table and a flow case's [particles] table share: integrator, skin,
 // impact_velocity, materials, wall_material, contact, walls, injection. The box, its faces and
 // gravity must be in c.settings already (injection regions are checked against the box).
-void read_dem_models(TableReader& d, DemCase& c);
+// flow_case: injection mode "inflow" is allowed (coupling/particles_setup fills it in).
+void read_dem_models(TableReader& d, DemCase& c, bool flow_case = false);
 
 // The DEM step: the Rayleigh time of the smallest particle and the Hertz contact time of two of
 // the smallest particles meeting at impact_velocity (time_step.hpp) give the recommended step,

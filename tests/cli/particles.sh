@@ -118,6 +118,58 @@ print(f"  kinetic energy relative difference {rel:.2e}")
 assert rel < 1e-9, rel
 PY
 
+# Injection at an inflow patch (mode = "inflow"): particles enter through the patch of x_lo at
+# its inflow speed, ride the stream and leave through the outflow at x_hi, all counted there;
+# none is lost elsewhere; the run continues from its stored configuration bit for bit.
+cat > inflow.toml <<'TOML'
+[domain]
+length = [0.04, 0.02, 0.01]
+[grid]
+cells = [16, 8, 4]
+[time]
+end = 0.8
+[les]
+model = "none"
+[boundary]
+x_lo = { type = "wall", patch = [{ type = "inflow", y = [0.005, 0.015], velocity = 0.1 }] }
+x_hi = { type = "outflow" }
+y_lo = { type = "wall" }
+y_hi = { type = "wall" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+[initial]
+velocity = [0.0, 0.0, 0.0]
+[output]
+interval = 0.05
+plots = false
+[particles]
+coupling = "one_way"
+[[particles.materials]]
+density = 1050.0
+youngs_modulus = 5e6
+[[particles.injection]]
+mode = "inflow"
+face = "x_lo"
+number_rate = 500.0
+interval = 0.01
+diameter = 1e-3
+TOML
+"$TURBID" run inflow.toml -q --output inflow >/dev/null 2>&1 || fail "inflow injection run"
+/usr/bin/python3 - inflow <<'PY' && pass "inflow particles enter at x_lo and leave through x_hi" || fail "inflow injection counts"
+import json, sys
+s = json.load(open(sys.argv[1] + "/summary.json"))["particles"]
+f = s["removed_by_face"]
+assert s["injected"] == 400 and s["removed"] == f["x_hi"] > 100 and s["particles"] + s["removed"] == s["injected"], s
+PY
+"$TURBID" run inflow.toml -q --set time.max_steps=30 --output in_half >/dev/null 2>&1 || fail "inflow half"
+"$TURBID" run --restart in_half -q --set time.max_steps=60 >/dev/null 2>&1 || fail "inflow restart"
+"$TURBID" run inflow.toml -q --set time.max_steps=60 --output in_whole >/dev/null 2>&1 || fail "inflow whole"
+cmp -s in_half/checkpoint/particles_0000.bin in_whole/checkpoint/particles_0000.bin && pass "inflow run restarts bit for bit" \
+  || fail "inflow restart differs"
+expect_status 2 "an inflow injector on a face without an inflow patch is refused" -- "$TURBID" check inflow.toml \
+  --set particles.injection.0.face=y_hi
+expect_in_stderr "particles.injection[0].face"
+
 # ParaView output of a coupled run: the particles carry the fluid velocity at them, the slip,
 # the drag force and the particle Reynolds number; the grid the particle volume fraction and (two
 # way) the particles' force on the water.
