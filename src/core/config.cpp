@@ -236,7 +236,8 @@ Config parse_config(toml::table& doc) {
   }
   {
     TableReader g = root.table("grid");
-    const auto n = g.integers("cells", {16, 16, 1}, 3, Range::at_least(1));
+    // Checked before any cast to int: 2^24 cells along an axis is far beyond any machine's memory.
+    const auto n = g.integers("cells", {16, 16, 1}, 3, Range::closed(1, 16777216));
     c.nx = int(n[0]);
     c.ny = int(n[1]);
     c.nz = int(n[2]);
@@ -246,6 +247,9 @@ Config parse_config(toml::table& doc) {
     // Read whatever the stretching, so that --set grid.stretching=... works on any case.
     c.stretch_beta = g.real("beta", 2.0, Range::positive());
     if (c.stretching == "faces") {
+      if (!g.has("y_faces"))
+        g.fail("y_faces", "is required with stretching = \"faces\": the ny + 1 = " + std::to_string(c.ny + 1) +
+                              " face heights, increasing from 0 to domain.length[1]");
       c.y_faces = g.reals("y_faces", {}, size_t(c.ny + 1), Range::closed(0.0, c.ly));
       for (int j = 0; j < c.ny; ++j)
         if (!(c.y_faces[j] < c.y_faces[j + 1])) g.fail("y_faces", "face heights must increase strictly");
@@ -321,6 +325,17 @@ Config parse_config(toml::table& doc) {
     c.snapshot_interval = o.real("snapshot_interval", 0.0, Range::nonnegative());
     c.checkpoint_interval = o.real("checkpoint_interval", 0.0, Range::nonnegative());
     c.plots = o.boolean("plots", true);
+    // Every output time is reached by adding its interval: at most 1e8 of them (a loop that
+    // never ends when the interval falls below the spacing of the doubles near time.end).
+    for (const auto& [key, interval] : {std::pair<const char*, double>{"interval", c.output_interval},
+                                        {"snapshot_interval", c.snapshot_interval},
+                                        {"checkpoint_interval", c.checkpoint_interval}})
+      if (interval > 0 && c.t_end / interval > 1e8) {
+        char b[200];
+        std::snprintf(b, sizeof b, "%g s would make %.3g outputs up to time.end = %g s; at most 1e8 (a larger interval, "
+                                   "or 0 for the snapshots and checkpoints at the end only)", interval, c.t_end / interval, c.t_end);
+        o.fail(key, b);
+      }
     o.finish();
   }
   c.particles = root.has("particles");
