@@ -16,7 +16,22 @@ double SchillerNaumannDrag::factor(double re, double) const {
 double GidaspowDrag::factor(double re, double eps) const {
   eps = std::clamp(eps, eps_min, 1.0);
   if (eps < eps_switch) return 150.0 * (1.0 - eps) / (18.0 * eps) + 1.75 * re / 18.0;
+  return WenYuDrag{}.factor(re, eps);
+}
+
+double WenYuDrag::factor(double re, double eps) const {
+  eps = std::clamp(eps, GidaspowDrag::eps_min, 1.0);
   return SchillerNaumannDrag{}.factor(eps * re, 1.0) * std::pow(eps, -2.65);
+}
+
+double DiFeliceDrag::factor(double re, double eps) const {
+  eps = std::clamp(eps, GidaspowDrag::eps_min, 1.0);
+  const double rep = eps * re;
+  if (rep <= 0) return 1.0;  // the creeping limit: C_D Re / 24 -> 0.96 (4.8^2 / 24), taken as Stokes
+  const double cd = (0.63 + 4.8 / std::sqrt(rep)) * (0.63 + 4.8 / std::sqrt(rep));
+  const double l = 1.5 - std::log10(rep);
+  const double chi = 3.7 - 0.65 * std::exp(-0.5 * l * l);
+  return cd * re * std::pow(eps, 2.0 - chi) / 24.0;
 }
 
 namespace {

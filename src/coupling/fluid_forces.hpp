@@ -51,7 +51,17 @@ struct GidaspowDrag {
   static constexpr double eps_switch = 0.8, eps_min = 0.3;
   double factor(double re, double eps) const;
 };
-using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag, GidaspowDrag>;
+// Wen & Yu (1966) at every fluid fraction (the dilute branch of Gidaspow).
+struct WenYuDrag {
+  double factor(double re, double eps) const;
+};
+// Di Felice (1994, Int. J. Multiphase Flow 20:153): F = 1/2 C_D rho_f (pi d^2 / 4) eps^2 |u - v|
+// (u - v) eps^-chi, C_D = (0.63 + 4.8 / sqrt(Re_p))^2, Re_p = eps Re,
+// chi = 3.7 - 0.65 exp(-(1.5 - log10 Re_p)^2 / 2); f = C_D Re eps^(2 - chi) / 24.
+struct DiFeliceDrag {
+  double factor(double re, double eps) const;
+};
+using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag, GidaspowDrag, WenYuDrag, DiFeliceDrag>;
 
 // The fluid as the particles see it over one fluid step: velocity fields with valid ghosts (one
 // layer around the block is enough), density, dynamic viscosity, gravity.

@@ -29,7 +29,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way", "four_way"});
   // One- and two-way coupling leave out the collisions between particles (walls stay).
   s.particle_contacts = fp.coupling == "none" || fp.coupling == "four_way";
-  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow"});
+  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
   s.dt = d.real("dt", 0.0, Range::nonnegative());
@@ -156,8 +156,10 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.gravity = ps.setup.dem.settings.gravity;
   f.added_mass = ps.setup.added_mass;
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
-  if (ps.setup.drag == "gidaspow") {
-    f.drag = GidaspowDrag{};
+  if (ps.setup.drag == "wen_yu") f.drag = WenYuDrag{};
+  if (ps.setup.drag == "di_felice") f.drag = DiFeliceDrag{};
+  if (ps.setup.drag == "gidaspow" || ps.setup.drag == "wen_yu" || ps.setup.drag == "di_felice") {
+    if (ps.setup.drag == "gidaspow") f.drag = GidaspowDrag{};
     ps.dense = true;
     ps.eps_p = Field(d.nxl, g.ny, d.nzl, g.ng);
     f.volume_fraction = &ps.eps_p;

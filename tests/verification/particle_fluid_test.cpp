@@ -307,6 +307,12 @@ TEST(ParticleFluid, GidaspowDragFactor) {
   EXPECT_DOUBLE_EQ(law.factor(1.0, 0.1), law.factor(1.0, GidaspowDrag::eps_min));
   // more particles around, more drag
   EXPECT_GT(law.factor(1.0, 0.6), law.factor(1.0, 0.85));
+  // Wen-Yu at any fraction: (1 + 0.15 (eps Re)^0.687) eps^-2.65, here eps = 0.5, Re = 2
+  EXPECT_NEAR(WenYuDrag{}.factor(2.0, 0.5), 7.218173700650105, 1e-13);
+  EXPECT_DOUBLE_EQ(WenYuDrag{}.factor(2.0, 0.9), law.factor(2.0, 0.9));
+  // Di Felice: C_D Re eps^(2 - chi) / 24 with C_D and chi of Re_p = eps Re
+  EXPECT_NEAR(DiFeliceDrag{}.factor(2.0, 0.9), 1.7099796163985597, 1e-13);
+  EXPECT_NEAR(DiFeliceDrag{}.factor(50.0, 0.6), 8.08337973738478, 1e-12);
 }
 
 TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
