@@ -2,14 +2,14 @@
 # Side-by-side DEM benchmark: LIGGGHTS (Debian's liggghts) and turbid on the same settling case,
 # one after the other on the same machine. Usage:
 #   bench/dem_settle/run.sh BUILD_DIR [N] [STEPS]       (defaults 50000 20000)
-# BUILD_DIR holds bench/bench_dem_settle (cmake builds it from bench/dem_settle.cpp).
+# BUILD_DIR holds turbid; case.toml beside this file is a particle-only case (fluid.solve = false).
 # Prints one line per run: particles, steps, loop wall seconds, million particle-steps per second
 # (wall), and per CPU second of the whole process (user + sys from /usr/bin/time, times the rank
 # count), which is less sensitive to other jobs on a shared machine.
 set -euo pipefail
 BUILD=${1:?build folder}; N=${2:-50000}; STEPS=${3:-20000}
 HERE=$(cd "$(dirname "$0")" && pwd)
-EXE=$BUILD/bench/bench_dem_settle; [ -x "$EXE" ] || EXE=$BUILD/bench_dem_settle
+EXE=$BUILD/turbid
 END=$(python3 -c "print($STEPS*1e-5)")
 MPIFLAGS="--oversubscribe"; [ "$(id -u)" = 0 ] && MPIFLAGS="$MPIFLAGS --allow-run-as-root"
 W=$(mktemp -d)
@@ -28,18 +28,19 @@ else
   echo "liggghts not installed (apt-get install liggghts)"
 fi
 for NP in 1 2; do
-  (cd "$W" && /usr/bin/time -f "%e %U %S" -o time_np$NP mpiexec $MPIFLAGS -n $NP "$EXE" "$HERE/case.toml" \
-     "dem.injection.0.count=$N" "time.end=$END" > out$NP.txt 2>&1)
-  python3 - "$W/runs/bench_dem_settle_np$NP/summary.json" $NP "$W/time_np$NP" <<'PY'
+  (cd "$W" && /usr/bin/time -f "%e %U %S" -o time_np$NP mpiexec $MPIFLAGS -n $NP "$EXE" run "$HERE/case.toml" -q \
+     --set "particles.injection.0.count=$N" --set "time.end=$END" --output "$W/np$NP" > out$NP.txt 2>&1)
+  python3 - "$W/np$NP/summary.json" $NP "$W/time_np$NP" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
+p = j['particles']
 np_ = int(sys.argv[2])
 e, u, s = map(float, open(sys.argv[3]).read().split()[-3:])
-ps = j['particles'] * j['steps']
-print(f"turbid   ranks={np_} particles={int(j['particles'])} steps={int(j['steps'])} loop_s={j['wall_seconds']:.1f} "
-      f"Mps_per_s={j['particle_steps_per_second']/1e6:.2f} cpu_s={u+s:.1f} Mps_per_cpu_s={ps/(u+s)/1e6*np_:.2f} "
-      f"bytes/particle storage={j['bytes_per_particle_storage']:.0f} lists={j['bytes_per_particle_lists']:.0f} "
-      f"history={j['bytes_per_particle_history']:.0f} contacts={int(j['contacts'])} rebuilds={int(j['neighbour_rebuilds'])}")
+ps = p['particles'] * p['dem_steps']
+print(f"turbid   ranks={np_} particles={int(p['particles'])} steps={int(p['dem_steps'])} loop_s={j['wall_seconds']:.1f} "
+      f"Mps_per_s={p['particle_steps_per_second']/1e6:.2f} cpu_s={u+s:.1f} Mps_per_cpu_s={ps/(u+s)/1e6*np_:.2f} "
+      f"bytes/particle storage={p['bytes_per_particle_storage']:.0f} lists={p['bytes_per_particle_lists']:.0f} "
+      f"history={p['bytes_per_particle_history']:.0f} contacts={int(p['contacts'])} rebuilds={int(p['neighbour_rebuilds'])}")
 PY
 done
 rm -rf "$W"

@@ -22,10 +22,6 @@
 #include "core/fp_mode.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_dir.hpp"
-#if __has_include("particles/dem_run.hpp")
-#include "particles/dem_run.hpp"
-#define TURBID_HAS_DEM 1
-#endif
 
 namespace {
 
@@ -68,32 +64,18 @@ turbid::RunOptions resolve_restart(turbid::RunOptions opt) {
   return opt;
 }
 
-[[maybe_unused]] bool dem_only(const toml::table& doc) {
-#ifdef TURBID_HAS_DEM
-  // A flow case names its particles [particles]; [dem] beside flow sections is a mix-up.
-  for (const char* flow_key : {"grid", "domain", "fluid", "boundary"})
-    if (doc.contains("dem") && doc.contains(flow_key))
-      throw turbid::ConfigError(std::string("unknown key 'dem': a flow case (it has [") + flow_key +
-                                "]) takes its particles in a [particles] section (docs/case-format.md); [dem] is "
-                                "the table of a particle-only case");
-  return turbid::is_dem_case(doc);
-#else
-  (void)doc;
-  return false;
-#endif
+// Particles are a [particles] section of a case; a [dem] table is named so in the error.
+void refuse_dem_table(const toml::table& doc) {
+  if (doc.contains("dem"))
+    throw turbid::ConfigError("unknown key 'dem': particles go in a [particles] section of the case, and a case of "
+                              "particles alone sets fluid.solve = false (docs/case-format.md)");
 }
 
 int check(const turbid::RunOptions& opt, int rank) {
   toml::table doc = load(opt);
-#ifdef TURBID_HAS_DEM
-  if (dem_only(doc))
-    turbid::resolve_dem_case(doc);
-  else
-#endif
-  {
-    const turbid::Config c = turbid::parse_config(doc);
-    if (c.particles) turbid::read_flow_particles(doc, c);
-  }
+  refuse_dem_table(doc);
+  const turbid::Config c = turbid::parse_config(doc);
+  if (c.particles) turbid::read_flow_particles(doc, c);
   if (rank == 0) std::cout << "# " << opt.case_path << ": valid\n" << turbid::to_toml_string(doc);
   return 0;
 }
@@ -101,13 +83,7 @@ int check(const turbid::RunOptions& opt, int rank) {
 int run(const turbid::RunOptions& given, MPI_Comm comm, const std::string& program) {
   const turbid::RunOptions opt = resolve_restart(given);
   toml::table doc = load(opt);
-#ifdef TURBID_HAS_DEM
-  if (dem_only(doc)) {
-    // A DEM run writes no checkpoint (docs/dem.md); without this it would start afresh.
-    if (!opt.restart.empty()) throw turbid::ConfigError("--restart: a DEM-only case cannot be restarted");
-    return turbid::run_dem_case(doc, opt, comm);
-  }
-#endif
+  refuse_dem_table(doc);
   return turbid::run_flow_case(doc, opt, comm, program);
 }
 

@@ -315,14 +315,21 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     std::fprintf(log.file.get(), "# %s: turbid %s (revision %s), %d rank(s): %s\n", start_utc, TURBID_VERSION,
                  TURBID_GIT_REVISION, size_of(comm), command_line.c_str());
   const Grid& g = sim.grid;
-  log.info("turbid %s: %d x %d x %d cells (%.3g M) on %d rank(s) (%d x %d), LES %s, %zu scalar(s)\n", TURBID_VERSION,
-           g.nx, g.ny, g.nz, g.cells() / 1e6, sim.decomp.size, sim.decomp.px, sim.decomp.pz, cfg.les_model.c_str(),
-           cfg.scalars.size());
+  const bool fluid = cfg.solve_fluid;
+  if (fluid)
+    log.info("turbid %s: %d x %d x %d cells (%.3g M) on %d rank(s) (%d x %d), LES %s, %zu scalar(s)\n", TURBID_VERSION,
+             g.nx, g.ny, g.nz, g.cells() / 1e6, sim.decomp.size, sim.decomp.px, sim.decomp.pz, cfg.les_model.c_str(),
+             cfg.scalars.size());
+  else
+    log.info("turbid %s: particles only (fluid.solve = false) in %.4g x %.4g x %.4g m, on %d rank(s) (%d x %d blocks of "
+             "the %d x %d grid columns)\n", TURBID_VERSION, g.lx, g.ly, g.lz, sim.decomp.size, sim.decomp.px,
+             sim.decomp.pz, g.nx, g.nz);
   log.info("output: %s\n", dir.c_str());
   // FFTW is fast for lengths made of small primes; a large prime factor makes every pressure
   // solve several times slower (measured: a DCT of 1211 = 7 x 173 points costs ~5x one of 1200
   // or 1215; 31 points cost ~1.5x 30 or 32, not worth a warning).
   for (int axis : {0, 2}) {
+    if (!fluid) break;
     const int n = axis == 0 ? g.nx : g.nz;
     const int p = largest_prime_factor(n);
     if (n > 1 && p > 31)
@@ -350,7 +357,7 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
                        : (particle_case->drag + " drag and buoyancy from the water; no reaction, no collisions").c_str());
   }
   const double div0 = sim.max_initial_scalar_divergence;
-  log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");
+  if (fluid) log.info("divergence after the initial projection: %.2e (relative)%s\n", div0, div0 < 1e-10 ? " ok" : "");
   if (!(div0 < 1e-10)) {
     log.warn("the initial projection left a divergence of %.3e: check the boundary conditions\n", div0);
     return 4;
@@ -359,12 +366,15 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   if (restarted) log.info("restarted from %s at t = %.6g s, step %ld\n", opt.restart.c_str(), sim.st.time, sim.st.step);
 
   // ---- time series
-  std::vector<std::string> cols{"time", "step", "dt", "front_position", "kinetic_energy"};
+  std::vector<std::string> cols{"time", "step", "dt"};
+  if (fluid) cols.insert(cols.end(), {"front_position", "kinetic_energy"});
   for (const ScalarConfig& s : cfg.scalars)
     for (const char* q : {"suspended_", "inflow_", "outflow_", "deposited_", "eroded_", "bed_"}) cols.push_back(q + s.name);
   if (dem)
     for (const char* q : {"particles", "particle_mass", "particle_velocity_x", "particle_velocity_y",
-                          "particle_velocity_z", "particle_kinetic_energy", "particle_contacts", "particles_removed",
+                          "particle_velocity_z", "particle_kinetic_energy", "particle_rotational_energy",
+                          "particle_potential_energy", "particle_contacts", "particle_wall_contacts",
+                          "particle_max_overlap_ratio", "particles_injected", "particles_removed",
                           "particle_mass_removed"})
       cols.push_back(q);
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
@@ -395,7 +405,9 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   }
   double c_edge = 0.0;  // top of the current for the depth averages (sediment_diagnostics.hpp)
   for (double r : ref) c_edge += cfg.front_threshold * r;
-  auto sample = [&](const std::string& tag) { write_sediment_sample(sim, dir, tag, c_edge); };
+  auto sample = [&](const std::string& tag) {
+    if (fluid) write_sediment_sample(sim, dir, tag, c_edge);
+  };
 
   double front = cfg.front_origin;
   // Time of the last row written (the final row is not written twice at one time); a front case
@@ -409,7 +421,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
       prog.front_t.push_back(sim.st.time);
       prog.front_x.push_back(front);
     }
-    std::vector<double> row{sim.st.time, double(sim.st.step), sim.st.dt, front, kinetic_energy(sim)};
+    std::vector<double> row{sim.st.time, double(sim.st.step), sim.st.dt};
+    if (fluid) row.insert(row.end(), {front, kinetic_energy(sim)});
     for (size_t s = 0; s < cfg.scalars.size(); ++s) {
       const auto b = global_budget(int(s));
       row.push_back(scalar_inventory(sim, int(s)));
@@ -418,7 +431,9 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     if (dem) {
       const DemTotals t = dem->totals();
       row.insert(row.end(), {double(t.particles), t.mass, t.mean_velocity.x, t.mean_velocity.y, t.mean_velocity.z,
-                             t.kinetic_energy, double(t.contacts + t.wall_contacts), double(t.removed), t.removed_mass});
+                             t.kinetic_energy, t.rotational_energy, t.potential_energy, double(t.contacts),
+                             double(t.wall_contacts), t.max_overlap_ratio, double(t.injected), double(t.removed),
+                             t.removed_mass});
     }
     ts.row(row);
   };
@@ -430,7 +445,8 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   }
   long snapshot_step = -1;  // step of this process's last snapshot (the index lives on rank 0 only)
   auto snapshot = [&]() {
-    write_snapshot(sim, dir, prog.snapshots_written++, snaps);
+    if (fluid) write_snapshot(sim, dir, prog.snapshots_written, snaps);
+    ++prog.snapshots_written;
     prog.snapshot_files = snaps.entries;
     if (particle_writer) {  // particles.pvd beside fields.pvd, at the same times
       const bool coupled = particle_case->coupling != "none";
@@ -467,28 +483,50 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   log.info("set-up %.2f s; running to t = %g s\n", setup_timer.seconds(), cfg.t_end);
   int status = 0;
   std::string stop_reason = "finished";
+  double particle_steps = 0.0;  // this rank's particles times DEM steps
 
   while (sim.st.time < cfg.t_end - eps_t && (cfg.max_steps < 0 || sim.st.step < cfg.max_steps)) {
-    double dt = cfg.dt_fixed > 0 ? cfg.dt_fixed : std::min(stable_dt(sim), 1.1 * dt_prev);
-    if (dem && cfg.dt_fixed <= 0) dt = std::min(dt, particle_dt_limit(*dem, g));
-    if (cfg.dt_fixed > 0) {
+    double dt = !fluid ? 0.0 : cfg.dt_fixed > 0 ? cfg.dt_fixed : std::min(stable_dt(sim), 1.1 * dt_prev);
+    if (fluid && dem && cfg.dt_fixed <= 0) dt = std::min(dt, particle_dt_limit(*dem, g));
+    if (fluid && cfg.dt_fixed > 0) {
       const double limit = stable_dt(sim);
       if (dt > limit * 1.0000001 && sim.st.step == step0)
         log.warn("time.dt = %g s is above the stable limit %g s (cfl %g); the run may blow up\n", dt, limit, cfg.cfl);
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
-    if (dem) {  // DEM sub-steps over the fluid step, feeling the fluid at t; their reaction (two-way)
-      start_particle_source(*sim.particles, g, sim.decomp);
-      dem->advance(dt);
-      finish_particle_source(*sim.particles, g, sim.decomp, cfg.density, dt);
+    const double particles_before = dem ? double(dem->particles().n_local) : 0.0;
+    const long dem_steps_before = dem ? dem->steps() : 0;
+    if (!fluid) {
+      // Particles alone: runs of DEM steps (the kicks between steps fused) to the next output,
+      // checkpoint or the end, and at most to the next multiple of 200 steps, so that a run
+      // stopped and restarted there repeats the straight one bit for bit; the run's step counts
+      // DEM steps.
+      double next = std::min(cfg.t_end, prog.next_output);
+      if (cfg.snapshot_interval > 0) next = std::min(next, prog.next_snapshot);
+      if (cfg.checkpoint_interval > 0) next = std::min(next, prog.next_checkpoint);
+      const double h = dem->settings().dt;
+      long n = std::clamp(long(std::ceil((next - sim.st.time) / h - 1e-9)), 1L, 200 - sim.st.step % 200);
+      if (cfg.max_steps >= 0) n = std::min(n, cfg.max_steps - sim.st.step);
+      dem->advance_steps(n, h);
+      sim.st.time = dem->time();
+      sim.st.step = dem->steps();
+      sim.st.dt = h;
+    } else {
+      if (dem) {  // DEM sub-steps over the fluid step, feeling the fluid at t; their reaction (two-way)
+        start_particle_source(*sim.particles, g, sim.decomp);
+        dem->advance(dt);
+        finish_particle_source(*sim.particles, g, sim.decomp, cfg.density, dt);
+      }
+      advance(sim, dt);
     }
-    advance(sim, dt);
     dt_prev = sim.st.dt;
+    if (dem)
+      particle_steps += 0.5 * (particles_before + double(dem->particles().n_local)) * double(dem->steps() - dem_steps_before);
 
     // Health check every 10 steps, and always before anything is written, so that a checkpoint
     // never holds a blown-up state.
     const bool checkpoint_due = cfg.checkpoint_interval > 0 && sim.st.time >= prog.next_checkpoint - eps_t;
-    if (sim.st.step % 10 == 0 || sim.st.time >= prog.next_output - eps_t || checkpoint_due || g_signal) {
+    if (fluid && (sim.st.step % 10 == 0 || sim.st.time >= prog.next_output - eps_t || checkpoint_due || g_signal)) {
       const Health h = health_check(sim, 1e3 * u_ref);
       if (!h.ok) {
         log.warn("blow-up at step %ld, t = %.6g s: |u|+|v|+|w| = %.3g m/s (limit %.3g) at x = %.4g, y = %.4g, z = %.4g m\n",
@@ -528,7 +566,11 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
       progress_timer.reset();
       const double rate = (sim.st.step - step0) / wall.seconds();
       const double eta = (cfg.t_end - sim.st.time) / std::max(sim.st.dt, 1e-300) / std::max(rate, 1e-300);
-      log.info("t = %9.4f s / %g s  dt = %.3e s  step %7ld  %7.1f steps/s  %.2f Mcell-steps/s  ETA %s\n", sim.st.time,
+      if (!fluid)
+        log.info("t = %9.5f s / %g s  DEM step %8ld  %7.0f steps/s  ETA %s\n", sim.st.time, cfg.t_end, sim.st.step,
+                 rate, hms(eta).c_str());
+      else
+        log.info("t = %9.4f s / %g s  dt = %.3e s  step %7ld  %7.1f steps/s  %.2f Mcell-steps/s  ETA %s\n", sim.st.time,
                cfg.t_end, sim.st.dt, sim.st.step, rate, rate * g.cells() / 1e6, hms(eta).c_str());
     }
   }
@@ -561,10 +603,13 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
   js.add("wall_seconds", wall_s);
   js.add("cpu_seconds_rank0", cpu_s);
   js.add("ranks", double(sim.decomp.size));
-  js.add("cells", g.cells());
-  js.add("cell_steps_per_second", steps > 0 ? steps * g.cells() / wall_s : 0.0);
-  js.add("max_divergence", max_divergence(sim));
-  {
+  js.add_raw("fluid_solved", fluid ? "true" : "false");
+  if (fluid) {
+    js.add("cells", g.cells());
+    js.add("cell_steps_per_second", steps > 0 ? steps * g.cells() / wall_s : 0.0);
+    js.add("max_divergence", max_divergence(sim));
+  }
+  if (fluid) {
     // Where the time of a step went (rank 0's wall time per phase, summed over this run).
     std::ostringstream ph;
     ph << "{";
@@ -606,8 +651,12 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     js.add_raw("scalar_budget", budgets.str());
     js.add("sediment_budget_relative_error", worst);
   }
+  double particle_rate = 0.0;  // particle-steps per wall second, all ranks
   if (dem) {
     const DemTotals t = dem->totals();
+    const DemMemory mem = dem->memory();
+    particle_rate = wall_s > 0 ? global_sum(sim.decomp, particle_steps) / wall_s : 0.0;
+    const DemCase& pc = particle_case->dem;
     std::ostringstream pj;
     pj << "{\"coupling\": " << json_string(particle_case->coupling) << ", \"particles\": " << t.particles
        << ", \"injected\": " << t.injected << ", \"unplaced\": " << t.unplaced << ", \"removed\": " << t.removed
@@ -615,11 +664,22 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     for (int f = 0; f < kFaces; ++f) pj << (f ? ", " : "") << json_string(face_name(f)) << ": " << t.removed_by_face[size_t(f)];
     pj << "}, \"kinetic_energy\": " << json_number(t.kinetic_energy, 12) << ", \"contacts\": " << t.contacts
        << ", \"wall_contacts\": " << t.wall_contacts << ", \"max_overlap_ratio\": " << json_number(t.max_overlap_ratio, 6)
-       << ", \"dem_dt\": " << json_number(dem->settings().dt, 6) << ", \"dem_steps\": " << dem->steps() << "}";
+       << ", \"rotational_energy\": " << json_number(t.rotational_energy, 12)
+       << ", \"potential_energy\": " << json_number(t.potential_energy, 12)
+       << ", \"dem_dt\": " << json_number(dem->settings().dt, 6) << ", \"dt_rayleigh\": " << json_number(pc.dt_rayleigh, 6)
+       << ", \"dt_contact\": " << json_number(pc.dt_hertz, 6) << ", \"dem_steps\": " << dem->steps()
+       << ", \"neighbour_rebuilds\": " << t.rebuilds
+       << ", \"particle_steps_per_second\": " << json_number(particle_rate, 6)
+       << ", \"bytes_per_particle_storage\": " << json_number(mem.storage, 6)
+       << ", \"bytes_per_particle_lists\": " << json_number(mem.lists, 6)
+       << ", \"bytes_per_particle_history\": " << json_number(mem.history, 6) << "}";
     js.add_raw("particles", pj.str());
     if (t.removed > 0)
       log.info("particles: %ld left the domain through open faces (%.4g kg), counted in summary.json\n", t.removed,
                t.removed_mass);
+    if (t.max_overlap_ratio > 0.05)
+      log.warn("the largest particle overlap is %.1f %% of a radius (soft contacts: consider a stiffer material)\n",
+               100 * t.max_overlap_ratio);
   }
   // Span-averaged side view of the front scalar for the plots.
   if (front_s >= 0) {
@@ -640,15 +700,20 @@ int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const 
     }
   }
   if (rank == 0) write_file_atomic(dir + "/summary.json", js.str());
-  log.info("%s at t = %.6g s after %ld steps in %.1f s (%.2f M cell-steps/s)\n",
-           stop_reason == "stopped_max_steps" ? "stopped by time.max_steps" : stop_reason.c_str(), sim.st.time,
-           steps, wall_s, steps > 0 ? steps * g.cells() / wall_s / 1e6 : 0.0);
+  const char* how = stop_reason == "stopped_max_steps" ? "stopped by time.max_steps" : stop_reason.c_str();
+  if (fluid)
+    log.info("%s at t = %.6g s after %ld steps in %.1f s (%.2f M cell-steps/s)\n", how, sim.st.time, steps, wall_s,
+             steps > 0 ? steps * g.cells() / wall_s / 1e6 : 0.0);
+  else
+    log.info("%s at t = %.6g s after %ld DEM steps in %.1f s (%.3g M particle-steps/s)\n", how, sim.st.time, steps,
+             wall_s, particle_rate / 1e6);
   if (front_s >= 0) log.info("front position %.4f m\n", front);
-  if (rank == 0 && status == 0 && cfg.plots) {
+  if (rank == 0 && status == 0 && cfg.plots && fluid) {  // tools/plot_run.py plots the fluid and the scalars
     const std::string cmd = "/usr/bin/python3 " + std::string(TURBID_SOURCE_DIR) + "/tools/plot_run.py '" + dir + "'";
     if (std::system(cmd.c_str()) != 0) log.warn("plotting failed (%s); the data files are complete\n", cmd.c_str());
   }
-  log.info("results: %s/summary.json, timeseries.csv, fields.pvd (ParaView)\n", dir.c_str());
+  log.info("results: %s/summary.json, timeseries.csv, %s (ParaView)\n", dir.c_str(),
+           !fluid ? "particles.pvd" : dem ? "fields.pvd, particles.pvd" : "fields.pvd");
   return status;
 }
 

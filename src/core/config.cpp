@@ -268,6 +268,7 @@ Config parse_config(toml::table& doc) {
     TableReader f = root.table("fluid");
     c.nu = f.real("viscosity", 1.0e-6, Range::positive());
     c.density = f.real("density", 998.2, Range::positive());
+    c.solve_fluid = f.boolean("solve", true);
     f.finish();
   }
   {
@@ -341,6 +342,18 @@ Config parse_config(toml::table& doc) {
   c.particles = root.has("particles");
   root.leave_to_others("particles");
   root.finish();
+  if (!c.solve_fluid) {
+    // Particles alone: nothing of the water is computed, so nothing may depend on it.
+    if (!c.particles)
+      throw ConfigError("key 'fluid.solve': false leaves nothing to simulate: a particle-only case needs a [particles] "
+                        "section");
+    if (!c.scalars.empty())
+      throw ConfigError("key 'fluid.solve': false, but the case has [[scalars]], which the water carries; remove them "
+                        "or solve the fluid");
+    if (c.dt_fixed > 0)
+      throw ConfigError("key 'time.dt': a particle-only case (fluid.solve = false) steps with particles.dt; leave "
+                        "time.dt at 0");
+  }
   for (int f = 0; f < kFaces; ++f) {
     // A Dirichlet-pressure outflow must cover its whole face: the FFT solver needs one pressure
     // condition per face.

@@ -72,6 +72,7 @@ struct Config {
   // [fluid]
   double nu = 1e-6;
   double density = 998.2;
+  bool solve_fluid = true;  // false: a particle-only case (the grid only splits the particles over ranks)
   // [time]
   double t_end = 1.0;
   double cfl = 0.4;

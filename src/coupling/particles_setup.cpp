@@ -27,6 +27,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};
   fp.coupling = d.choice("coupling", "none", {"none", "one_way", "two_way", "four_way"});
+  if (!c.solve_fluid && fp.coupling != "none")
+    d.fail("coupling", "is \"" + fp.coupling + "\", but fluid.solve = false: there is no water to couple to (\"none\")");
   // One- and two-way coupling leave out the collisions between particles (walls stay).
   s.particle_contacts = fp.coupling == "none" || fp.coupling == "four_way";
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice"});
@@ -64,7 +66,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
         t.raw().insert_or_assign(key, toml::array{value[0], value[1], value[2]});
       }
     }
-  read_dem_models(d, fp.dem, true);
+  read_dem_models(d, fp.dem);
   if (fp.coupling == "two_way" || fp.coupling == "four_way") {
     // The transfer to the grid puts a particle's force (and volume) on the 8 nodes around its
     // centre: a particle larger than a cell would load a few nodes with more than they hold.

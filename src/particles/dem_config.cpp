@@ -54,7 +54,7 @@ double min_diameter(const SizeDistribution& s) {
 
 }  // namespace
 
-void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
+void read_dem_models(TableReader& d, DemCase& c) {
   DemSettings& s = c.settings;
   s.integrator = d.choice("integrator", "verlet", {"verlet", "euler"}) == "verlet" ? Integrator::velocity_verlet
                                                                                  : Integrator::euler;
@@ -111,7 +111,7 @@ void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
     InjectorSpec j;
     j.name = t.text("name", "injection" + std::to_string(in++));
     const std::string mode =
-        flow_case ? t.choice("mode", "region", {"region", "patch", "inflow"}) : t.choice("mode", "region", {"region", "patch"});
+        t.choice("mode", "region", {"region", "patch", "inflow"});
     if (mode == "inflow") t.leave_to_others("face");  // min, max, velocity filled from the face's patch
     j.lo = vec3(t.reals("min", {s.box_lo.x, s.box_lo.y, s.box_lo.z}, 3));
     j.hi = vec3(t.reals("max", {s.box_hi.x, s.box_hi.y, s.box_hi.z}, 3));
@@ -126,7 +126,7 @@ void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
     j.velocity = vec3(t.reals("velocity", {0, 0, 0}, 3));
     const std::string mat = t.text("material", s.materials.front().name);
     auto it = std::find_if(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == mat; });
-    if (it == s.materials.end()) t.fail("material", "no material named \"" + mat + "\" in [[dem.materials]]");
+    if (it == s.materials.end()) t.fail("material", "no material named \"" + mat + "\" in [[particles.materials]]");
     j.material = static_cast<int>(it - s.materials.begin());
     j.density = it->density;
     j.size = read_size(t);
@@ -148,7 +148,7 @@ void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
     v_inj = std::max(v_inj, norm(j.velocity));
     c.injectors.push_back(j);
   }
-  if (c.injectors.empty()) d.fail("injection", "at least one [[dem.injection]] block is needed");
+  if (c.injectors.empty()) d.fail("injection", "at least one [[particles.injection]] block is needed");
   c.d_min = d_min_all;
   c.d_max = d_max_all;
   s.skin = skin > 0 ? skin : 0.1 * d_max_all;
@@ -158,44 +158,6 @@ void read_dem_models(TableReader& d, DemCase& c, bool flow_case) {
     c.impact_velocity = v_inj + std::sqrt(2 * norm(s.gravity) * height);
     d.raw().insert_or_assign("impact_velocity", c.impact_velocity);
   }
-}
-
-DemCase read_dem_case(toml::table& doc) {
-  DemCase c;
-  TableReader root(doc, "");
-  {
-    TableReader t = root.table("time");
-    c.t_end = t.real("end", 1.0, Range::positive());
-    c.settings.dt = t.real("dt", 0.0, Range::nonnegative());
-    t.finish();
-  }
-  {
-    TableReader o = root.table("output");
-    c.snapshot_interval = o.real("snapshot_interval", c.t_end / 20, Range::nonnegative());
-    c.series_interval = o.real("series_interval", c.t_end / 200, Range::positive());
-    c.progress_interval = o.real("progress_interval", 2.0, Range::positive());
-    o.finish();
-  }
-  TableReader d = root.table("dem");
-  DemSettings& s = c.settings;
-  s.box_lo = vec3(d.reals("box_min", {0, 0, 0}, 3));
-  s.box_hi = vec3(d.reals("box_max", {0.1, 0.2, 0.1}, 3));
-  for (int k = 0; k < 3; ++k)
-    if (!(s.box_hi[k] > s.box_lo[k])) d.fail("box_max", "every entry must exceed the matching box_min entry");
-  {
-    TableReader f = d.table("faces");
-    const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
-    for (size_t k = 0; k < 6; ++k) s.face_is_wall[k] = f.choice(names[k], "wall", {"wall", "open"}) == "wall";
-    f.finish();
-  }
-  s.gravity = vec3(d.reals("gravity", {0, -9.81, 0}, 3));
-  s.px = static_cast<int>(d.integer("px", 0, Range::nonnegative()));
-  s.pz = static_cast<int>(d.integer("pz", 0, Range::nonnegative()));
-  read_dem_models(d, c);
-  d.finish();
-  root.finish();
-  dem_time_step(c, "time.dt");
-  return c;
 }
 
 void dem_time_step(DemCase& c, const std::string& dt_key) {

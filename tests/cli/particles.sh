@@ -96,6 +96,33 @@ PY
 # Restart identity with particles (contacts open, injection under way at the split).
 for np in 1 2; do restart_identity $np 40 box.toml -q --set time.end=1 --set output.snapshot_interval=0; done
 
+# Particles alone (fluid.solve = false): the same box without water; DEM steps, no fields, the
+# particle columns and speed; restarts bit for bit on 1 and 2 ranks.
+"$TURBID" run box.toml -q --set fluid.solve=false --set time.end=0.05 --output alone >/dev/null 2>erralone \
+  && pass "a particle-only case runs" || { fail "particle-only run"; cat erralone; }
+/usr/bin/python3 - alone <<'PY' && pass "a particle-only run writes particles, no fields" || fail "particle-only output"
+import csv, json, os, sys
+d = sys.argv[1]
+j = json.load(open(d + "/summary.json"))
+s = j["particles"]
+assert j["fluid_solved"] is False and "cells" not in j, j
+assert j["steps"] == s["dem_steps"] and s["dem_steps"] >= 0.05 / s["dem_dt"] - 1, (j["steps"], s)
+assert s["particle_steps_per_second"] > 0 and s["contacts"] > 0, s
+assert os.path.exists(d + "/particles.pvd") and not os.path.exists(d + "/fields.pvd")
+assert not os.path.exists(d + "/samples")
+rows = list(csv.DictReader(open(d + "/timeseries.csv")))
+assert "kinetic_energy" not in rows[0] and "particle_rotational_energy" in rows[0], rows[0].keys()
+assert abs(float(rows[-1]["time"]) - 0.05) < s["dem_dt"], rows[-1]["time"]
+assert int(float(rows[-1]["particles_injected"])) == s["injected"], (rows[-1], s)
+PY
+expect_status 2 "particles alone cannot be coupled" -- "$TURBID" check box.toml --set fluid.solve=false \
+  --set particles.coupling=one_way
+expect_in_stderr "key 'particles.coupling'"
+mkdir -p alone_restart && pushd alone_restart >/dev/null
+for np in 1 2; do restart_identity $np 2000 ../box.toml -q --set fluid.solve=false --set time.end=1 \
+  --set output.snapshot_interval=0; done
+popd >/dev/null
+
 # A 2-rank checkpoint with particles continues on 1 rank: the particles are redistributed with
 # their contacts and forces. One fluid step (about 260 DEM steps) later it matches the 2-rank run
 # that never stopped: the same particles and counts exactly, the kinetic energy to 1e-9 (the

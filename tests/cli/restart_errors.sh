@@ -37,10 +37,6 @@ expect_in_stderr "key 'grid.ranks'"
 expect_in_stderr "grid.cells[2] = 1"
 [ ! -e r12 ] && pass "no output folder after grid.ranks=[1,2]" || fail "output folder created for grid.ranks=[1,2]"
 
-expect_status 2 "a DEM-only case has no restart" -- "$TURBID" run "$SRC/cases/dem_settle_box/case.toml" -q \
-  --restart base/checkpoint
-[ ! -e runs ] && pass "no DEM run folder" || fail "DEM run started"
-
 expect_status 2 "unknown key from --set" -- "$TURBID" check "$CASE" --set time.ned=5
 expect_in_stderr "--set time.ned=5: unknown key 'time.ned'"
 expect_status 2 "a folder as the case" -- "$TURBID" check "$SRC/cases/lock_exchange"

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/config_reader.hpp"
+#include "core/config.hpp"
+#include "coupling/particles_setup.hpp"
 #include "particles/dem_config.hpp"
 #include "particles/dem_system.hpp"
 
@@ -154,17 +156,32 @@ TEST(DemSetup, PairListMatchesBruteForce) {
     for (uint32_t e = list.offset[a]; e < list.offset[a + 1]; ++e) EXPECT_GT(list.partner[e], a);
 }
 
+// A particle-only case: a 2 cm box, no water solved.
 toml::table base_case() {
   return toml::parse(R"(
+[domain]
+length = [0.02, 0.02, 0.02]
+[grid]
+cells = [4, 2, 4]
+[fluid]
+solve = false
 [time]
 end = 0.01
-[dem]
-box_min = [0, 0, 0]
-box_max = [0.02, 0.02, 0.02]
-[[dem.injection]]
+[[particles.injection]]
 count = 10
 diameter = 2e-3
 )");
+}
+
+FlowParticles read_case(toml::table& doc) { return read_flow_particles(doc, parse_config(doc)); }
+
+std::string error_of(toml::table doc) {
+  try {
+    read_case(doc);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // Bad input is an error that names the key and the numbers: unknown key, a step above the
@@ -172,41 +189,60 @@ diameter = 2e-3
 TEST(DemSetup, BadInputIsReported) {
   {
     auto doc = base_case();
-    EXPECT_NO_THROW(read_dem_case(doc));
-    EXPECT_TRUE(doc["dem"]["contact"]["restitution"].is_number());  // defaults written back
+    EXPECT_NO_THROW(read_case(doc));
+    EXPECT_TRUE(doc["particles"]["contact"]["restitution"].is_number());  // defaults written back
   }
   {
     auto doc = base_case();
-    doc["dem"].as_table()->insert("bogus", 1.0);
-    try {
-      read_dem_case(doc);
-      FAIL();
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("bogus"), std::string::npos) << e.what();
-    }
+    doc["particles"].as_table()->insert("bogus", 1.0);
+    EXPECT_NE(error_of(doc).find("bogus"), std::string::npos) << error_of(doc);
   }
   {
     auto doc = base_case();
-    doc["time"].as_table()->insert_or_assign("dt", 1e-3);
-    try {
-      read_dem_case(doc);
-      FAIL();
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("Rayleigh time"), std::string::npos) << e.what();
-    }
+    doc["particles"].as_table()->insert_or_assign("dt", 1e-3);
+    const std::string e = error_of(doc);
+    EXPECT_NE(e.find("particles.dt"), std::string::npos) << e;
+    EXPECT_NE(e.find("Rayleigh time"), std::string::npos) << e;
   }
   {
     auto doc = base_case();
-    (*doc["dem"]["injection"].as_array())[0].as_table()->insert_or_assign("count", 5000);
-    DemCase c = read_dem_case(doc);
-    DemSystem dem(MPI_COMM_SELF, c.settings);
-    dem.add_injector(c.injectors[0]);
+    (*doc["particles"]["injection"].as_array())[0].as_table()->insert_or_assign("count", 5000);
+    FlowParticles c = read_case(doc);
+    DemSystem dem(MPI_COMM_SELF, c.dem.settings);
+    dem.add_injector(c.dem.injectors[0]);
     try {
       dem.initialize();
       FAIL();
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("of 5000 particles fit"), std::string::npos) << e.what();
     }
+  }
+}
+
+// A particle-only case (fluid.solve = false) has no water: coupling to it, scalars carried by it,
+// a fluid step and a case without particles are refused, naming the key.
+TEST(DemSetup, ParticleOnlyCaseRefusesWhatNeedsWater) {
+  {
+    auto doc = base_case();
+    doc["particles"].as_table()->insert("coupling", "one_way");
+    EXPECT_NE(error_of(doc).find("key 'particles.coupling'"), std::string::npos) << error_of(doc);
+  }
+  {
+    auto doc = base_case();
+    doc["time"].as_table()->insert("dt", 1e-6);
+    EXPECT_NE(error_of(doc).find("key 'time.dt'"), std::string::npos) << error_of(doc);
+  }
+  {
+    auto doc = base_case();
+    toml::array scalars;
+    scalars.push_back(toml::table{{"name", "salt"}, {"excess_density_ratio", 0.01}});
+    doc.insert("scalars", scalars);
+    EXPECT_NE(error_of(doc).find("key 'fluid.solve'"), std::string::npos) << error_of(doc);
+  }
+  {
+    auto doc = base_case();
+    doc.erase("particles");
+    EXPECT_NE(error_of(doc).find("key 'fluid.solve'"), std::string::npos) << error_of(doc);
   }
 }
 
