@@ -49,7 +49,7 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_
 if(NOT TURBID_GIT_REVISION)
   set(TURBID_GIT_REVISION unknown)
 endif()
-set_source_files_properties(src/app/run_flow.cpp PROPERTIES COMPILE_DEFINITIONS TURBID_GIT_REVISION="${TURBID_GIT_REVISION}")
+set_source_files_properties(src/app/run_case.cpp PROPERTIES COMPILE_DEFINITIONS TURBID_GIT_REVISION="${TURBID_GIT_REVISION}")
 
 add_executable(turbid src/app/main.cpp)
 target_link_libraries(turbid PRIVATE turbid_lib CLI11::CLI11)

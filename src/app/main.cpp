@@ -12,10 +12,11 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "app/run_flow.hpp"
+#include "app/run_case.hpp"
 #include "core/config.hpp"
 #include "coupling/particles_setup.hpp"
 #include "core/config_reader.hpp"
@@ -75,8 +76,18 @@ int check(const turbid::RunOptions& opt, int rank) {
   toml::table doc = load(opt);
   refuse_dem_table(doc);
   const turbid::Config c = turbid::parse_config(doc);
-  if (c.particles) turbid::read_flow_particles(doc, c);
-  if (rank == 0) std::cout << "# " << opt.case_path << ": valid\n" << turbid::to_toml_string(doc);
+  std::optional<turbid::FlowParticles> particles;
+  if (c.particles) particles = turbid::read_flow_particles(doc, c);
+  // A given process grid fixes the rank count: check it for that many ranks.
+  const int ranks = c.px * c.pz;
+  if (ranks > 0) turbid::check_process_grid(c, ranks, particles ? &*particles : nullptr);
+  if (rank == 0) {
+    std::cout << "# " << opt.case_path << ": valid\n";
+    if (ranks > 0)
+      std::cout << "# grid.ranks = [" << c.px << ", " << c.pz << "]: run it on " << ranks << " rank(s) (mpiexec -n "
+                << ranks << ")\n";
+    std::cout << turbid::to_toml_string(doc);
+  }
   return 0;
 }
 
@@ -84,7 +95,7 @@ int run(const turbid::RunOptions& given, MPI_Comm comm, const std::string& progr
   const turbid::RunOptions opt = resolve_restart(given);
   toml::table doc = load(opt);
   refuse_dem_table(doc);
-  return turbid::run_flow_case(doc, opt, comm, program);
+  return turbid::run_case(doc, opt, comm, program);
 }
 
 // The --set that a key error is about, or "" when it is the case file's: an unknown key is then

@@ -68,7 +68,7 @@ std::string resolve_process_grid(const Grid& g, int size, int& px, int& pz) {
   const std::string layout = "a " + std::to_string(px) + " x " + std::to_string(pz) + " process grid";
   if (px * pz != size) return layout + ", which does not match the " + std::to_string(size) + " ranks of the run";
   auto split = [&](int axis, int n, int p) {
-    return layout + " splits grid.cells[" + std::to_string(axis) + "] = " + std::to_string(n) + " over " +
+    return layout + ", which splits grid.cells[" + std::to_string(axis) + "] = " + std::to_string(n) + " over " +
            std::to_string(p) + " ranks, fewer than " + std::to_string(g.ng) + " cells per rank";
   };
   if (g.nx / px < g.ng) return split(0, g.nx, px);

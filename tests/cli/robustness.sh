@@ -1,4 +1,4 @@
-# Input that used to crash, hang or be silently changed (issue 29, items 2, 3 and 5) is refused
+# Input that used to crash, hang or be silently changed (issue 29, items 2-5) is refused
 # with exit 2, the key named and nothing written: stretching = "faces" without its face heights
 # (a segfault), grid sizes beyond an int (2^32 + 64 ran as 64 cells), and an end time so far
 # beyond the output interval that adding the interval never moved the next output time (a hang
@@ -20,4 +20,24 @@ check_refused "nx of 2^31" grid.cells -- --set "grid.cells=[2147483648,16,1]"
 check_refused "time.end of 1e30 s against a 0.25 s output interval" output.interval -- --set time.end=1e30
 check_refused "time.end of 1e30 s against a 5 s snapshot interval" output.snapshot_interval -- --set time.end=1e30 \
   --set output.interval=1e23
+
+# A process grid of more ranks than the run has (the old dem.px = 3 aborted inside MPI and left a
+# folder): refused on 1 and 2 ranks for a particle-only case, and `check` names the rank count it
+# needs, or refuses a grid.ranks that cannot hold the grid or the particles' halo.
+BOX=$SRC/cases/dem_settle_box/case.toml
+for np in 1 2; do
+  timeout 60 $MPIEXEC -n $np "$TURBID" run "$BOX" -q --set "grid.ranks=[3,1]" --output r31 >"$WORK/out" 2>"$WORK/err"
+  got=$?
+  [ "$got" = 2 ] && pass "grid.ranks = [3, 1] on $np rank(s) refused (exit 2)" || { fail "grid.ranks [3,1] on $np: exit $got"; cat "$WORK/err"; }
+  expect_in_stderr "does not match the $np ranks"
+  [ ! -e r31 ] && pass "nothing written" || { fail "r31 was written"; rm -rf r31; }
+done
+timeout 60 "$TURBID" check "$BOX" --set "grid.ranks=[3,1]" >"$WORK/out" 2>"$WORK/err" && grep -q "run it on 3 rank(s)" "$WORK/out" \
+  && pass "check names the 3 ranks a grid.ranks = [3, 1] needs" || { fail "check of grid.ranks [3,1]"; cat "$WORK/out" "$WORK/err"; }
+timeout 60 "$TURBID" check "$BOX" --set "grid.ranks=[8,1]" >"$WORK/out" 2>"$WORK/err"
+[ $? = 2 ] && pass "check refuses grid.ranks = [8, 1] on 8 cells (exit 2)" || fail "check accepted grid.ranks [8,1]"
+expect_in_stderr "key 'grid.ranks'"
+timeout 60 "$TURBID" check "$BOX" --set "grid.cells=[8,2,32]" --set "grid.ranks=[1,16]" >"$WORK/out" 2>"$WORK/err"
+[ $? = 2 ] && pass "check refuses blocks narrower than the particles' halo (exit 2)" || fail "check accepted grid.ranks [1,16]"
+expect_in_stderr "narrower than the particles' halo"
 finish

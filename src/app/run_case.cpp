@@ -1,6 +1,7 @@
-// The run driver of a flow case: output folder, start or restart, the time loop with
-// diagnostics, snapshots, checkpoints, progress, signal and blow-up handling, and the summary.
-#include "app/run_flow.hpp"
+// The run driver of every case (flow, flow with particles, particles alone): output folder,
+// start or restart, the time loop with diagnostics, snapshots, checkpoints, progress, signal and
+// blow-up handling, and the summary.
+#include "app/run_case.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -129,25 +130,6 @@ std::string sample_tag(double t) {
   return b;
 }
 
-// The process grid make_decomp will build for this grid and rank count (its own rules,
-// resolve_process_grid), checked before the run folder is touched, so that a layout that cannot
-// work is an input error that names the key.
-void check_process_grid(const Config& c, int size, const FlowParticles* particles) {
-  int px = c.px, pz = c.pz;
-  const std::string why = resolve_process_grid(make_grid(c), size, px, pz);
-  if (why.empty()) {
-    const std::string halo = particles ? check_particle_halo(*particles, make_grid(c), c, px, pz) : "";
-    if (!halo.empty())
-      throw ConfigError("key 'grid.ranks': the process grid " + std::to_string(px) + " x " + std::to_string(pz) +
-                        " on " + std::to_string(size) + " rank(s): " + halo);
-    return;
-  }
-  if (c.px > 0 || c.pz > 0)
-    throw ConfigError("key 'grid.ranks': grid.ranks = [" + std::to_string(c.px) + ", " + std::to_string(c.pz) + "] asks for " +
-                      why);
-  throw ConfigError("key 'grid.cells': too small for " + std::to_string(size) + " ranks: the automatic choice, " + why +
-                    "; run on fewer ranks or set grid.ranks");
-}
 
 // Picks and creates the run folder on rank 0 (prepare_run_dir); everyone learns it, or the error.
 std::string open_run_dir(const RunOptions& o, MPI_Comm comm, int rank) {
@@ -225,7 +207,26 @@ void check_restart_changes(const toml::table& now, const RunOptions& opt, const 
 
 }  // namespace
 
-int run_flow_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::string& program) {
+// The process grid make_decomp will build for this grid and rank count (its own rules,
+// resolve_process_grid), checked before the run folder is touched.
+void check_process_grid(const Config& c, int size, const FlowParticles* particles) {
+  int px = c.px, pz = c.pz;
+  const std::string why = resolve_process_grid(make_grid(c), size, px, pz);
+  if (why.empty()) {
+    const std::string halo = particles ? check_particle_halo(*particles, make_grid(c), c, px, pz) : "";
+    if (!halo.empty())
+      throw ConfigError("key 'grid.ranks': the process grid " + std::to_string(px) + " x " + std::to_string(pz) +
+                        " on " + std::to_string(size) + " rank(s): " + halo);
+    return;
+  }
+  if (c.px > 0 || c.pz > 0)
+    throw ConfigError("key 'grid.ranks': grid.ranks = [" + std::to_string(c.px) + ", " + std::to_string(c.pz) + "] asks for " +
+                      why);
+  throw ConfigError("key 'grid.cells': too small for " + std::to_string(size) + " ranks: the automatic choice, " + why +
+                    "; run on fewer ranks or set grid.ranks");
+}
+
+int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::string& program) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   Log log{rank, opt.quiet, nullptr};
