@@ -514,7 +514,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
       sim.st.dt = h;
     } else {
       if (dem) {  // DEM sub-steps over the fluid step, feeling the fluid at t; their reaction (two-way)
-        start_particle_source(*sim.particles, g, sim.decomp);
+        start_particle_source(*sim.particles, g, sim.decomp, sim.st.p);
         dem->advance(dt);
         finish_particle_source(*sim.particles, g, sim.decomp, cfg.density, dt);
       }
@@ -670,6 +670,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
        << ", \"dem_dt\": " << json_number(dem->settings().dt, 6) << ", \"dt_rayleigh\": " << json_number(pc.dt_rayleigh, 6)
        << ", \"dt_contact\": " << json_number(pc.dt_hertz, 6) << ", \"dem_steps\": " << dem->steps()
        << ", \"neighbour_rebuilds\": " << t.rebuilds
+       << ", \"volume_filtered\": " << (particle_case->volume_filtered ? "true" : "false")
+       << ", \"fluid_fraction_floor_cells\": " << sim.particles->floored_cells
        << ", \"particle_steps_per_second\": " << json_number(particle_rate, 6)
        << ", \"bytes_per_particle_storage\": " << json_number(mem.storage, 6)
        << ", \"bytes_per_particle_lists\": " << json_number(mem.lists, 6)
@@ -678,6 +680,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     if (t.removed > 0)
       log.info("particles: %ld left the domain through open faces (%.4g kg), counted in summary.json\n", t.removed,
                t.removed_mass);
+    if (sim.particles->floored_cells > 0)
+      log.warn("particles: the fluid fraction fell below its floor %.2g in up to %ld cell(s) in a step; the water's "
+               "equations and the dense drag held it there (a packing denser than random, or particles larger than "
+               "the cells)\n", kFluidFractionFloor, sim.particles->floored_cells);
     if (t.max_overlap_ratio > 0.05)
       log.warn("the largest particle overlap is %.1f %% of a radius (soft contacts: consider a stiffer material)\n",
                100 * t.max_overlap_ratio);

@@ -186,6 +186,11 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     r.u_fluid[i] = uf;
     r.rate[i] = inertia * 18.0 * f.mu * factor / (rho_p * d * d);
     r.accel[i] = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
+    if (f.grad_p) {  // and the dynamic pressure gradient, the body force that drives the flow
+      const Vec3 gp{interpolate_centres(f, f.grad_p[0], p.pos[i]), interpolate_centres(f, f.grad_p[1], p.pos[i]),
+                    f.grid->nz > 1 ? interpolate_centres(f, f.grad_p[2], p.pos[i]) : 0.0};
+      r.accel[i] += (-f.rho / rho_p) * (gp - f.body_force);
+    }
     if (f.added_mass > 0) {
       if (r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
       r.inertia[i] = inertia;
@@ -202,14 +207,17 @@ void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStor
     spread(eps_p, xc, yc, zc, 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]);
   }
   reverse_halo_sum(d, eps_p);
-  const int ng = g.ng;
   for (int k = 0; k < d.nzl; ++k)
     for (int j = 0; j < g.ny; ++j) {
       const double inv_volume = 1.0 / (g.dx * g.dyf[j] * g.dz);
       for (int i = 0; i < d.nxl; ++i) eps_p(i, j, k) *= inv_volume;
     }
-  // Ghosts: the neighbour's cells across a rank or periodic face; beyond a wall or an open face
-  // the cell next to it (zero gradient), so that interpolation next to a bed sees the bed.
+  // Zero gradient beyond a wall or an open face, so that interpolation next to a bed sees the bed.
+  fill_centre_ghosts(g, d, eps_p);
+}
+
+void fill_centre_ghosts(const Grid& g, const Decomp& d, Field& eps_p) {
+  const int ng = g.ng;
   for (int k = 0; k < d.nzl; ++k)
     for (int i = 0; i < d.nxl; ++i)
       for (int m = 1; m <= ng; ++m) {

@@ -80,6 +80,12 @@ struct FluidAtParticles {
   // The particles' volume fraction at the cell centres, ghosts valid (null: eps = 1 everywhere);
   // the dense-bed drag reads the fluid fraction 1 - eps_p at each particle from it.
   const Field* volume_fraction = nullptr;
+  // The pressure-gradient force (volume-filtered equations; null: none): the water's kinematic
+  // pressure gradient on the cell centres (ghosts valid), without the hydrostatic part, and the
+  // body force that drives the flow (domain.body_force, a mean pressure gradient). The particle
+  // then feels -(rho_f / rho_p) (g - body_force + grad p) per unit mass, the buoyancy included.
+  const Field* grad_p = nullptr;  // three fields: x, y, z
+  Vec3 body_force{0, 0, 0};
 };
 
 // The fluid velocity at x (global coordinates, inside this rank's block or at most a cell beyond
@@ -112,5 +118,10 @@ void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const s
 // to their owners, divided by the cell volume; ghosts filled (the neighbour's cells, or the
 // nearest cell beyond a wall or an open face). eps_p: a field of the fluid's layout.
 void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p);
+
+// Fills the ghosts of a cell-centred field of the fluid's layout whose owned cells are valid:
+// the neighbour's cells across a rank or periodic face, the nearest owned cell beyond a wall or
+// an open face (zero gradient). Collective.
+void fill_centre_ghosts(const Grid& g, const Decomp& d, Field& c);
 
 }  // namespace turbid

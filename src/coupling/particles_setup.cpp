@@ -34,8 +34,13 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
+  fp.volume_filtered = d.boolean("volume_filtered", false);
+  if (fp.volume_filtered && fp.coupling != "two_way" && fp.coupling != "four_way")
+    d.fail("volume_filtered", "needs coupling = \"two_way\" or \"four_way\" (the water must feel the particles), not \"" +
+                                  fp.coupling + "\"");
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
+  fp.body_force = {c.body_force[0], c.body_force[1], c.body_force[2]};
   // Injectors at an inflow patch (mode = "inflow", face = "x_lo", ...): a patch injector over the
   // face's inflow patch, a hair inside the domain, moving into it at the patch's inflow speed.
   if (d.has("injection"))
@@ -160,11 +165,20 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
   if (ps.setup.drag == "wen_yu") f.drag = WenYuDrag{};
   if (ps.setup.drag == "di_felice") f.drag = DiFeliceDrag{};
-  if (ps.setup.drag == "gidaspow" || ps.setup.drag == "wen_yu" || ps.setup.drag == "di_felice") {
-    if (ps.setup.drag == "gidaspow") f.drag = GidaspowDrag{};
+  if (ps.setup.drag == "gidaspow") f.drag = GidaspowDrag{};
+  const bool dense_drag = ps.setup.drag == "gidaspow" || ps.setup.drag == "wen_yu" || ps.setup.drag == "di_felice";
+  if (dense_drag || ps.setup.volume_filtered) {
     ps.dense = true;
     ps.eps_p = Field(d.nxl, g.ny, d.nzl, g.ng);
-    f.volume_fraction = &ps.eps_p;
+    if (dense_drag) f.volume_fraction = &ps.eps_p;
+  }
+  if (ps.setup.volume_filtered) {
+    FluidFraction& ff = ps.fraction;
+    for (Field* q : {&ff.u, &ff.v, &ff.w, &ff.rate, &ps.eps_p_end, &ps.grad_p[0], &ps.grad_p[1], &ps.grad_p[2]})
+      *q = Field(d.nxl, g.ny, d.nzl, g.ng);
+    for (Field* q : {&ff.u, &ff.v, &ff.w}) q->fill(1.0);
+    f.grad_p = ps.grad_p;
+    f.body_force = ps.setup.body_force;
   }
   DemSystem::ReactionHook reaction;
   if (ps.setup.coupling == "two_way" || ps.setup.coupling == "four_way") {
@@ -178,8 +192,42 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
 }
 
-void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d) {
+namespace {
+// The fluid fraction the water's equations use: 1 - eps_p, held at or above the floor.
+double fluid_fraction(double eps_p) { return std::max(1.0 - eps_p, kFluidFractionFloor); }
+}  // namespace
+
+void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p) {
   if (ps.dense) particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p);
+  if (ps.setup.volume_filtered) {
+    // grad p / eps at the cell centres: central differences inside the domain, one-sided in the
+    // cells next to a wall or an open face (their ghosts hold no pressure condition).
+    const bool west = !d.periodic_x && d.owns_west_boundary(), east = !d.periodic_x && d.owns_east_boundary();
+    const bool south = !d.periodic_z && d.owns_south_boundary(), north = !d.periodic_z && d.owns_north_boundary();
+    auto diff = [](double lo, double mid, double hi, bool no_lo, bool no_hi, double h) {
+      if (no_lo && no_hi) return 0.0;
+      if (no_lo) return (hi - mid) / h;
+      if (no_hi) return (mid - lo) / h;
+      return (hi - lo) / (2.0 * h);
+    };
+    for (int k = 0; k < d.nzl; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < d.nxl; ++i) {
+          const double inv_eps = 1.0 / fluid_fraction(ps.eps_p(i, j, k));
+          ps.grad_p[0](i, j, k) =
+              inv_eps * diff(p(i - 1, j, k), p(i, j, k), p(i + 1, j, k), west && i == 0, east && i == d.nxl - 1, g.dx);
+          // y: the centres are unevenly spaced on a stretched grid; differences over the spacing.
+          double gy = 0.0;
+          if (j > 0 && j < g.ny - 1) gy = (p(i, j + 1, k) - p(i, j - 1, k)) / (g.yc[j + 1] - g.yc[j - 1]);
+          else if (j == 0 && g.ny > 1) gy = (p(i, 1, k) - p(i, 0, k)) / (g.yc[1] - g.yc[0]);
+          else if (g.ny > 1) gy = (p(i, j, k) - p(i, j - 1, k)) / (g.yc[j] - g.yc[j - 1]);
+          ps.grad_p[1](i, j, k) = inv_eps * gy;
+          ps.grad_p[2](i, j, k) =
+              g.nz > 1 ? inv_eps * diff(p(i, j, k - 1), p(i, j, k), p(i, j, k + 1), south && k == 0, north && k == d.nzl - 1, g.dz)
+                       : 0.0;
+        }
+    for (Field& q : ps.grad_p) fill_centre_ghosts(g, d, q);
+  }
   if (!ps.two_way) return;
   for (Field* s : {&ps.su, &ps.sv, &ps.sw}) std::fill(s->a.begin(), s->a.end(), 0.0);
 }
@@ -187,6 +235,46 @@ void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d) {
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt) {
   if (!ps.two_way) return;
   for (Field* s : {&ps.su, &ps.sv, &ps.sw}) reverse_halo_sum(d, *s);
+  if (ps.setup.volume_filtered) {
+    // The fluid fraction at the end of the step (the DEM has moved the particles there), on the
+    // velocity nodes (the mean of the two centres beside a node; 1 on the domain's boundary
+    // faces: an inflow's velocity is superficial), and its rate of change over the step.
+    particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p_end);
+    FluidFraction& ff = ps.fraction;
+    const Field& e = ps.eps_p_end;
+    const int ng = g.ng;
+    const bool west = !d.periodic_x && d.owns_west_boundary(), east = !d.periodic_x && d.owns_east_boundary();
+    const bool south = !d.periodic_z && d.owns_south_boundary(), north = !d.periodic_z && d.owns_north_boundary();
+    long floored = 0;
+    for (int k = -ng; k < d.nzl + ng - 1; ++k)
+      for (int j = -ng; j < g.ny + ng - 1; ++j)
+        for (int i = -ng; i < d.nxl + ng - 1; ++i) {
+          const double c = e(i, j, k);
+          ff.u(i, j, k) = fluid_fraction(0.5 * (c + e(i + 1, j, k)));
+          ff.v(i, j, k) = fluid_fraction(0.5 * (c + e(i, j + 1, k)));
+          ff.w(i, j, k) = g.nz > 1 ? fluid_fraction(0.5 * (c + e(i, j, k + 1))) : 1.0;
+          if (i >= 0 && i < d.nxl && j >= 0 && j < g.ny && k >= 0 && k < d.nzl) {
+            ff.rate(i, j, k) = -(c - ps.eps_p(i, j, k)) / dt;
+            floored += 1.0 - c < kFluidFractionFloor;
+          }
+        }
+    for (int k = -ng; k < d.nzl + ng; ++k)
+      for (int i = -ng; i < d.nxl + ng; ++i) {
+        ff.v(i, -1, k) = 1.0;
+        ff.v(i, g.ny - 1, k) = 1.0;
+      }
+    for (int k = -ng; k < d.nzl + ng; ++k)
+      for (int j = -ng; j < g.ny + ng; ++j) {
+        if (west) ff.u(-1, j, k) = 1.0;
+        if (east) ff.u(d.nxl - 1, j, k) = 1.0;
+      }
+    for (int j = -ng; j < g.ny + ng; ++j)
+      for (int i = -ng; i < d.nxl + ng; ++i) {
+        if (south) ff.w(i, j, -1) = 1.0;
+        if (north) ff.w(i, j, d.nzl - 1) = 1.0;
+      }
+    ps.floored_cells = std::max(ps.floored_cells, static_cast<long>(global_sum(d, static_cast<double>(floored))));
+  }
   const double area_xz = g.dx * g.dz;
   for (int k = 0; k < d.nzl; ++k)
     for (int j = 0; j < g.ny; ++j) {
@@ -198,6 +286,14 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
         ps.sw(i, j, k) *= cu;
       }
     }
+  if (ps.setup.volume_filtered)  // per unit mass of the water in the node's volume
+    for (int k = 0; k < d.nzl; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < d.nxl; ++i) {
+          ps.su(i, j, k) /= ps.fraction.u(i, j, k);
+          ps.sv(i, j, k) /= ps.fraction.v(i, j, k);
+          ps.sw(i, j, k) /= ps.fraction.w(i, j, k);
+        }
   for (Field* s : {&ps.su, &ps.sv, &ps.sw}) exchange_halo(d, *s);  // ghosts for the output's averages
 }
 

@@ -24,6 +24,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "flow/projection.hpp"
 #include "flow/state.hpp"
 #include "parallel/decomp.hpp"
 #include "particles/dem_config.hpp"
@@ -31,12 +32,21 @@
 
 namespace turbid {
 
+// The floor of the fluid fraction in the water's volume-filtered equations (and the dense drag
+// laws): a loose random packing has ~0.4; below 0.3 the fraction reflects the transfer kernel
+// more than the packing.
+inline constexpr double kFluidFractionFloor = 0.3;
+
 struct FlowParticles {
   DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
   bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles
+  // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
+  // continuity and its exchange term, and the particles feel the water's pressure gradient.
+  bool volume_filtered = false;
+  Vec3 body_force{0, 0, 0};  // domain.body_force: the mean pressure gradient the particles feel too
 };
 
 // Reads and validates doc's [particles] against the flow configuration c (parse_config(doc)
@@ -65,6 +75,15 @@ struct ParticleSystem {
   // each fluid step by start_particle_source, read at the particles by the drag.
   bool dense = false;
   Field eps_p;
+  // The volume-filtered equations (FlowParticles::volume_filtered): the fluid fraction the water
+  // steps with (at the end of the fluid step, where the DEM advance has put the particles) and
+  // its rate of change over the step, which the projection reads (flow/projection.hpp); the
+  // pressure gradient the particles feel, per unit density and over the fluid fraction, on the
+  // cell centres.
+  FluidFraction fraction;
+  Field eps_p_end;
+  Field grad_p[3];
+  long floored_cells = 0;  // the most cells in one step whose fluid fraction was held at the floor
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -79,9 +98,13 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
 void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const FlowState& st, double rho, double mu);
 // Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
 // clears the reaction fields (two-way coupling). Collective.
-void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d);
+// With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
+// pressure p of the last step, with the body force) for the pressure-gradient force.
+void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
 // After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
-// turns momentum into acceleration: / (rho * node volume * dt).
+// turns momentum into acceleration: / (rho * node volume * dt), and with the volume-filtered
+// equations / (rho * fluid fraction * node volume * dt), the fluid fraction at the end of the
+// step, which it forms with its rate of change for the projection.
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt);
 
 // The largest outer step with which no particle moves more than half the smallest cell

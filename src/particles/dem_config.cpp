@@ -22,6 +22,7 @@ Material read_material(TableReader t, bool wall) {
   m.youngs_modulus = t.real("youngs_modulus", 5e6, Range::positive());
   m.poisson_ratio = t.real("poisson_ratio", 0.45, {-1.0, 0.5, true, true});
   if (wall) m.rigid = t.boolean("rigid", false);
+  if (!wall) m.fixed = t.boolean("fixed", false);
   t.finish();
   return m;
 }
@@ -170,6 +171,7 @@ void dem_time_step(DemCase& c, const std::string& dt_key) {
   const double r = 0.5 * d_min_all;
   for (size_t i = 0; i < s.materials.size(); ++i) {
     const Material& m = s.materials[i];
+    if (m.fixed) continue;  // held in place: no contact dynamics of its own
     c.dt_rayleigh = std::min(c.dt_rayleigh, rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio));
     const double ms = 0.5 * sphere_mass(r, m.density);
     if (c.impact_velocity > 0)
@@ -187,7 +189,8 @@ void dem_time_step(DemCase& c, const std::string& dt_key) {
                 "contact time %.4g s at impact speed %.3g m/s; recommended dt <= %.4g s (0.2 t_R, t_c/20)",
                 dt_key.c_str(), s.dt, c.dt_rayleigh, r, c.dt_hertz, c.impact_velocity, c.dt_recommended);
   if (s.dt == 0) {
-    s.dt = c.dt_recommended;
+    // Nothing that moves (every material fixed): one DEM step per fluid step.
+    s.dt = std::isfinite(c.dt_recommended) ? c.dt_recommended : 1e300;
   } else if (s.dt > hard) {
     char lim[64];
     std::snprintf(lim, sizeof lim, "; steps above %.4g s are refused", hard);

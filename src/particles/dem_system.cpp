@@ -18,6 +18,10 @@ DemSystem::DemSystem(DemPartition part, DemSettings s) : s_(std::move(s)), part_
   for (int f = 0; f < 6; ++f)
     if (s_.face_is_wall[static_cast<size_t>(f)]) walls_.push_back(box_face(f, s_.box_lo, s_.box_hi));
   for (const auto& w : s_.patches) walls_.push_back(w);
+  for (const Material& m : s_.materials) {
+    fixed_material_.push_back(m.fixed ? 1 : 0);
+    has_fixed_ = has_fixed_ || m.fixed;
+  }
 }
 
 void DemSystem::add_injector(const InjectorSpec& spec) {
@@ -277,8 +281,42 @@ void DemSystem::hand_over_impulses() {
   std::fill(fluid_.impulse.begin(), fluid_.impulse.end(), Vec3{});
 }
 
+// The kick (and with drift, the drift) where some particles are held in place: they keep zero
+// velocity and spin, and the water's drag on them, m (rate / inertia) u_f per unit time, is
+// their impulse (two-way coupling). A separate loop, so that cases without fixed particles keep
+// the fast ones below.
+double DemSystem::kick_with_fixed(double h, double dt, bool drift) {
+  const Vec3 g = s_.gravity;
+  double moved2 = 0;
+  const bool fluid = static_cast<bool>(fluid_hook_);
+  const bool react = fluid && !fluid_.impulse.empty(), scaled = fluid && !fluid_.inertia.empty();
+  for (size_t i = 0; i < p_.n_local; ++i) {
+    const double inertia = scaled ? fluid_.inertia[i] : 1.0;
+    if (fixed_material_[static_cast<size_t>(p_.material[i])]) {
+      p_.vel[i] = Vec3{};
+      p_.omega[i] = Vec3{};
+      if (react) fluid_.impulse[i] += (h * p_.mass(i) * fluid_.rate[i] / inertia) * fluid_.u_fluid[i];
+      continue;
+    }
+    const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + (fluid ? fluid_.accel[i] : Vec3{});
+    const Vec3 v0 = p_.vel[i];
+    p_.vel[i] = fluid ? relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h) : v0 + h * a;
+    if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+    p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+    if (drift) {
+      p_.pos[i] += dt * p_.vel[i];
+      moved2 = std::max(moved2, norm2(p_.pos[i] - p_.pos_at_build[i]));
+    }
+  }
+  return moved2;
+}
+
 void DemSystem::kick(double h) {
   const Vec3 g = s_.gravity;
+  if (has_fixed_) {
+    kick_with_fixed(h, 0.0, false);
+    return;
+  }
   if (fluid_hook_) {
     const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
@@ -316,6 +354,7 @@ void DemSystem::ensure_forces(const ExternalForce& ext) {
 
 double DemSystem::kick_drift(double h, double dt) {
   // Kick and drift in one pass over memory (the loop is bandwidth bound).
+  if (has_fixed_) return kick_with_fixed(h, dt, true);
   const Vec3 g = s_.gravity;
   double moved2 = 0;
   if (fluid_hook_) {

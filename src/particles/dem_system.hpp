@@ -181,7 +181,10 @@ class DemSystem {
   FluidHook fluid_hook_;
   ReactionHook reaction_hook_;
   void hand_over_impulses();
+  double kick_with_fixed(double h, double dt, bool drift);
   FluidRelaxation fluid_;
+  std::vector<char> fixed_material_;  // per material: its particles are held in place
+  bool has_fixed_ = false;
   bool lists_valid_ = false, forces_valid_ = false, rebuild_due_ = true;
 };
 

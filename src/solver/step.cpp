@@ -402,7 +402,9 @@ void advance(Simulation& sim, double dt) {
     clock.mark(Phase::ImplicitDiffusion);
     apply_velocity_bc_for_projection(sim.bnd, d, st.u, st.v, st.w, st.outflow_velocity);
     clock.mark(Phase::Boundaries);
-    project(*sim.poisson, g, d, e, sim.bnd, st.u, st.v, st.w, sim.phi);
+    // With the volume-filtered equations the superficial velocity eps u is projected.
+    const bool filtered = sim.particles && sim.particles->setup.volume_filtered;
+    project(*sim.poisson, g, d, e, sim.bnd, st.u, st.v, st.w, sim.phi, filtered ? &sim.particles->fraction : nullptr);
     clock.mark(Phase::Projection);
     apply_velocity_bc(sim.bnd, d, st.u, st.v, st.w, st.outflow_velocity);
     for (size_t s = 0; s < ns; ++s) apply_scalar_bc(sim.bnd, d, st.c[s], int(s), wrap_x, y_ghosts);

@@ -213,6 +213,9 @@ expect_in_stderr "particles.injection[0].min"
 [ ! -e bad1 ] && pass "nothing written" || fail "bad1 was created"
 expect_status 2 "a coupling the code does not have is refused" -- "$TURBID" check box.toml --set particles.coupling=six_way
 expect_in_stderr "particles.coupling"
+expect_status 2 "volume-filtered equations without two-way coupling are refused" -- "$TURBID" check box.toml \
+  --set particles.volume_filtered=true --set particles.coupling=one_way
+expect_in_stderr "key 'particles.volume_filtered'"
 expect_status 2 "a process grid too fine for the particles' halo is refused" -- \
   $MPIEXEC -n 2 "$TURBID" run box.toml --set 'domain.length=[0.004,0.03,0.02]' --set 'grid.ranks=[2,1]' \
   --set 'particles.injection.0.max=[0.004,0.012,0.02]' --set 'particles.injection.1.max=[0.004,0.03,0.02]' \

@@ -68,7 +68,7 @@ CoupledRun run(const std::string& ranks, MPI_Comm comm) {
   couple_to_fluid(*s.particles, s.grid, s.decomp, s.st, r.cfg.density, r.cfg.nu * r.cfg.density);
   s.particles->dem->initialize();
   for (int n = 0; n < 10; ++n) {
-    start_particle_source(*s.particles, s.grid, s.decomp);
+    start_particle_source(*s.particles, s.grid, s.decomp, s.st.p);
     s.particles->dem->advance(2e-3);
     finish_particle_source(*s.particles, s.grid, s.decomp, r.cfg.density, 2e-3);
     advance(s, 2e-3);

@@ -7,6 +7,7 @@
 
 #include "solver/simulation.hpp"
 #include "core/config_reader.hpp"
+#include "coupling/particles_setup.hpp"
 #include "flow/projection.hpp"
 
 namespace turbid::testing {
@@ -24,6 +25,29 @@ inline std::unique_ptr<Simulation> make_sim(const std::string& toml_text, MPI_Co
   Log log;
   log.quiet = true;
   return make_simulation(c, comm, log);
+}
+
+// A Simulation with the case's [particles] built on its partition and coupled to its fluid (the
+// DEM not initialised yet: add particles, then initialize()).
+inline std::unique_ptr<Simulation> make_coupled_sim(const std::string& toml_text, MPI_Comm comm = MPI_COMM_WORLD) {
+  toml::table doc = toml::parse(toml_text);
+  const Config c = parse_config(doc);
+  const FlowParticles fp = read_flow_particles(doc, c);
+  Log log;
+  log.quiet = true;
+  auto sim = make_simulation(c, comm, log);
+  sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
+  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st, c.density, c.nu * c.density);
+  return sim;
+}
+
+// One fluid step of a coupled Simulation as the run loop takes it: the particles over the step
+// (feeling the fluid at its start), their reaction, then the fluid.
+inline void coupled_step(Simulation& sim, double dt) {
+  start_particle_source(*sim.particles, sim.grid, sim.decomp, sim.st.p);
+  sim.particles->dem->advance(dt);
+  finish_particle_source(*sim.particles, sim.grid, sim.decomp, sim.cfg.density, dt);
+  advance(sim, dt);
 }
 
 // A small periodic x-z channel (the channel benchmark's set-up: body force, stretched y,

@@ -237,14 +237,8 @@ count = 150
 diameter = 0.6e-3
 )";
   text.replace(text.find("COUPLING"), 8, coupling);
-  toml::table doc = toml::parse(text);
-  const Config c = parse_config(doc);
-  const FlowParticles fp = read_flow_particles(doc, c);
-  Log log;
-  log.quiet = true;
-  auto sim = make_simulation(c, MPI_COMM_SELF, log);
-  sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
-  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st, c.density, c.nu * c.density);
+  auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
+  const Config& c = sim->cfg;
   DemSystem& dem = *sim->particles->dem;
   dem.initialize();
   const Grid& g = sim->grid;
@@ -262,10 +256,7 @@ diameter = 0.6e-3
   const auto x0 = momentum(0), z0 = momentum(2);
   const double dt = 2e-3;
   for (int n = 0; n < 40; ++n) {
-    start_particle_source(*sim->particles, g, sim->decomp);
-    dem.advance(dt);
-    finish_particle_source(*sim->particles, g, sim->decomp, c.density, dt);
-    advance(*sim, dt);
+    testing::coupled_step(*sim, dt);
     touches += dem.totals().contacts;
   }
   const auto x1 = momentum(0), z1 = momentum(2);

@@ -16,6 +16,7 @@ struct Material {
   double youngs_modulus = 5e6;   // Pa (reduced on purpose for a feasible DEM step, DESIGN.md)
   double poisson_ratio = 0.45;
   bool rigid = false;            // walls only: infinite stiffness
+  bool fixed = false;            // particles only: held in place (a packed bed, an obstacle)
   double shear_modulus() const { return youngs_modulus / (2 * (1 + poisson_ratio)); }
   // Compliance terms entering E* and G*; a rigid body contributes nothing.
   double normal_compliance() const { return rigid ? 0.0 : (1 - poisson_ratio * poisson_ratio) / youngs_modulus; }
