@@ -347,10 +347,14 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     const DemCase& pc = particle_case->dem;
     const bool coupled = particle_case->coupling != "none";
     const bool two_way = particle_case->coupling == "two_way" || particle_case->coupling == "four_way";
-    log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, DEM step %.3g s (recommended "
-             "<= %.3g s), coupling \"%s\" (%s)\n",
-             pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, pc.settings.dt,
-             pc.dt_recommended, particle_case->coupling.c_str(),
+    char step[96];
+    if (std::isfinite(pc.dt_recommended))
+      std::snprintf(step, sizeof step, "DEM step %.3g s (recommended <= %.3g s)", pc.settings.dt, pc.dt_recommended);
+    else
+      std::snprintf(step, sizeof step, "one DEM step per fluid step (every material is fixed)");
+    log.info("particles: %zu injector(s), %zu material(s), diameters %.4g-%.4g mm, %s, coupling \"%s\"%s (%s)\n",
+             pc.injectors.size(), pc.settings.materials.size(), 1e3 * pc.d_min, 1e3 * pc.d_max, step,
+             particle_case->coupling.c_str(), particle_case->volume_filtered ? ", volume-filtered" : "",
              !coupled  ? "gravity, contacts and walls; no fluid forces"
              : two_way ? (particle_case->drag + " drag and buoyancy from the water, its reaction on the water" +
                           (particle_case->coupling == "four_way" ? ", collisions" : ", no collisions between particles"))
@@ -377,6 +381,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
                           "particle_potential_energy", "particle_contacts", "particle_wall_contacts",
                           "particle_max_overlap_ratio", "particles_injected", "particles_removed",
                           "particle_mass_removed"})
+      cols.push_back(q);
+  const bool filtered = particle_case && particle_case->volume_filtered;
+  if (filtered)
+    for (const char* q : {"fluid_fraction", "superficial_velocity_x", "superficial_velocity_y", "superficial_velocity_z"})
       cols.push_back(q);
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
   const int front_s = cfg.front_scalar.empty() ? -1 : cfg.scalar_index(cfg.front_scalar);
@@ -436,6 +444,22 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
                              double(t.wall_contacts), t.max_overlap_ratio, double(t.injected), double(t.removed),
                              t.removed_mass});
     }
+    if (filtered) {  // volume means over the domain: eps, and eps u on the velocity nodes
+      const FluidFraction& ff = sim.particles->fraction;
+      const Field& ep = sim.particles->eps_p_end;
+      double m[4] = {0, 0, 0, 0};
+      for (int k = 0; k < sim.decomp.nzl; ++k)
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < sim.decomp.nxl; ++i) {
+            const double vol = g.dx * g.dyf[j] * g.dz;
+            m[0] += vol * (sim.st.step > 0 ? 1.0 - ep(i, j, k) : 1.0);
+            m[1] += vol * ff.u(i, j, k) * sim.st.u(i, j, k);
+            m[2] += vol * ff.v(i, j, k) * sim.st.v(i, j, k);
+            m[3] += vol * ff.w(i, j, k) * sim.st.w(i, j, k);
+          }
+      const double volume = g.lx * g.ly * g.lz;
+      for (double q : m) row.push_back(global_sum(sim.decomp, q) / volume);
+    }
     ts.row(row);
   };
   SnapshotIndex snaps{prog.snapshot_files};
@@ -488,7 +512,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
 
   while (sim.st.time < cfg.t_end - eps_t && (cfg.max_steps < 0 || sim.st.step < cfg.max_steps)) {
     double dt = !fluid ? 0.0 : cfg.dt_fixed > 0 ? cfg.dt_fixed : std::min(stable_dt(sim), 1.1 * dt_prev);
-    if (fluid && dem && cfg.dt_fixed <= 0) dt = std::min(dt, particle_dt_limit(*dem, g));
+    if (fluid && dem && cfg.dt_fixed <= 0)
+      dt = std::min({dt, particle_dt_limit(*dem, g), exchange_dt_limit(*sim.particles, g, sim.decomp, cfg.density)});
     if (fluid && cfg.dt_fixed > 0) {
       const double limit = stable_dt(sim);
       if (dt > limit * 1.0000001 && sim.st.step == step0)

@@ -199,12 +199,18 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
 }
 
 void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p) {
+  particle_density(g, d, p, [&p](size_t i) { return 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]; },
+                   eps_p);
+}
+
+void particle_density(const Grid& g, const Decomp& d, const ParticleStore& p, const std::function<double(size_t)>& q,
+                      Field& eps_p) {
   std::fill(eps_p.a.begin(), eps_p.a.end(), 0.0);
   for (size_t i = 0; i < p.n_local; ++i) {
     const NodeBrackets b = brackets_at(g, d, p.pos[i]);
     const Bracket xc = inside(b.xc, d.i0, 0, g.nx - 1, d.periodic_x), zc = inside(b.zc, d.k0, 0, g.nz - 1, d.periodic_z);
     const Bracket yc = inside(b.yc, 0, 0, g.ny - 1, false);
-    spread(eps_p, xc, yc, zc, 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]);
+    spread(eps_p, xc, yc, zc, q(i));
   }
   reverse_halo_sum(d, eps_p);
   for (int k = 0; k < d.nzl; ++k)

@@ -20,6 +20,7 @@
 // step, k = (nu_t / (C_k Delta))^2 the SGS kinetic energy of the eddy-viscosity closure
 // nu_t = C_k Delta sqrt(k) (Yoshizawa 1986, C_k = 0.094), Delta = (dx dy dz)^(1/3) at the
 // particle. xi is a hash of the particle's id and the step: the same on any rank layout.
+#include <functional>
 #include <variant>
 
 #include "core/field.hpp"
@@ -118,6 +119,9 @@ void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const s
 // to their owners, divided by the cell volume; ghosts filled (the neighbour's cells, or the
 // nearest cell beyond a wall or an open face). eps_p: a field of the fluid's layout.
 void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p);
+// The same spreading for any per-particle quantity q(i): its sum per unit volume of each cell.
+void particle_density(const Grid& g, const Decomp& d, const ParticleStore& p, const std::function<double(size_t)>& q,
+                      Field& density);
 
 // Fills the ghosts of a cell-centred field of the fluid's layout whose owned cells are valid:
 // the neighbour's cells across a rank or periodic face, the nearest owned cell beyond a wall or

@@ -308,4 +308,28 @@ double particle_dt_limit(const DemSystem& dem, const Grid& g) {
   return vmax > 0 ? 0.5 * h / vmax : std::numeric_limits<double>::infinity();
 }
 
+double exchange_dt_limit(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho) {
+  if (!ps.two_way) return std::numeric_limits<double>::infinity();
+  const ParticleStore& p = ps.dem->particles();
+  const FluidRelaxation& r = ps.dem->fluid();
+  if (ps.scratch.a.empty()) ps.scratch = Field(d.nxl, g.ny, d.nzl, g.ng);
+  const bool ready = r.rate.size() == p.n_local;  // the DEM has evaluated the fluid's forces
+  particle_density(
+      g, d, p,
+      [&](size_t i) {
+        const double inertia = r.inertia.size() == p.n_local ? r.inertia[i] : 1.0;
+        return ready ? p.mass(i) * r.rate[i] / inertia : 0.0;
+      },
+      ps.scratch);
+  double k_max = 0.0;
+  for (int k = 0; k < d.nzl; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < d.nxl; ++i) {
+        const double eps = ps.setup.volume_filtered ? fluid_fraction(ps.eps_p(i, j, k)) : 1.0;
+        k_max = std::max(k_max, ps.scratch(i, j, k) / (rho * eps));
+      }
+  k_max = global_max(d, k_max);
+  return k_max > 0 ? 1.0 / k_max : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace turbid

@@ -83,7 +83,8 @@ struct ParticleSystem {
   FluidFraction fraction;
   Field eps_p_end;
   Field grad_p[3];
-  long floored_cells = 0;  // the most cells in one step whose fluid fraction was held at the floor
+  long floored_cells = 0;
+  Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -110,5 +111,11 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
 // The largest outer step with which no particle moves more than half the smallest cell
 // (DESIGN: the particle CFL), from the current velocities (global); infinity without particles.
 double particle_dt_limit(const DemSystem& dem, const Grid& g);
+
+// Two-way coupling: the largest fluid step with which the drag's reaction, held over the step,
+// stays stable in every cell: dt <= 1 / K_max, K = sum over a cell's particles of m rate /
+// inertia (their drag per unit slip) / (rho eps V_cell), the rate at which the water's slip
+// relaxes (collective; infinity without two-way coupling).
+double exchange_dt_limit(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho);
 
 }  // namespace turbid
