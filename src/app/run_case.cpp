@@ -384,7 +384,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
       cols.push_back(q);
   const bool filtered = particle_case && particle_case->volume_filtered;
   if (filtered)
-    for (const char* q : {"fluid_fraction", "superficial_velocity_x", "superficial_velocity_y", "superficial_velocity_z"})
+    for (const char* q : {"fluid_fraction", "superficial_velocity_x", "superficial_velocity_y", "superficial_velocity_z",
+                          "pressure_drop"})
       cols.push_back(q);
   TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
   const int front_s = cfg.front_scalar.empty() ? -1 : cfg.scalar_index(cfg.front_scalar);
@@ -459,6 +460,22 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
           }
       const double volume = g.lx * g.ly * g.lz;
       for (double q : m) row.push_back(global_sum(sim.decomp, q) / volume);
+      // The pressure drop down the vertical axis from the bottom face to the top face, mean over
+      // the columns: the physical gradient is grad(p) / eps on the faces (projection.hpp),
+      // summed between the centres, the half cells at the ends at the gradient next to them.
+      const Field& p = sim.st.p;
+      double drop = 0.0;
+      const bool x_up = cfg.vertical == "x";
+      for (int k = 0; k < sim.decomp.nzl; ++k)
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < sim.decomp.nxl; ++i) {
+            const int gi = sim.decomp.i0 + i, n = x_up ? g.nx : g.ny, c = x_up ? gi : j;
+            if (c >= n - 1) continue;  // the faces between centres c and c + 1
+            const double d = x_up ? (p(i, j, k) - p(i + 1, j, k)) / ff.u(i, j, k)
+                                  : (p(i, j, k) - p(i, j + 1, k)) / ff.v(i, j, k);
+            drop += d * ((c == 0 ? 1.5 : 1.0) + (c == n - 2 ? 0.5 : 0.0));
+          }
+      row.push_back(cfg.density * global_sum(sim.decomp, drop) / (x_up ? double(g.ny) * g.nz : double(g.nx) * g.nz));
     }
     ts.row(row);
   };

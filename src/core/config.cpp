@@ -145,6 +145,8 @@ void parse_faces(TableReader& root, Config& c) {
     const int axis = f / 2;
     const int ta = axis == 0 ? 1 : 0, tb = axis == 2 ? 1 : 2;  // tangential axes
     if (fc.type == FaceType::Outflow) fc.outflow_pressure = fr.choice("pressure", "neumann", {"neumann", "dirichlet"});
+    if (fc.type != FaceType::Periodic && fr.has("particles"))
+      fc.particles = fr.choice("particles", "wall", {"wall", "open"});
     if (fc.type == FaceType::Wall) {
       const auto uw = fr.reals("velocity", {0.0, 0.0, 0.0}, 3);
       if (uw[axis] != 0.0) fr.fail("velocity", "a wall moves only tangentially: its normal component must be 0");
@@ -230,6 +232,8 @@ Config parse_config(toml::table& doc) {
     c.lz = len[2];
     c.slope = d.real("slope", 0.0, Range::closed(-1.0, 1.0));
     c.gravity = d.real("gravity", 9.81, Range::nonnegative());
+    c.vertical = d.choice("vertical", "y", {"y", "x"});
+    if (c.vertical == "x" && c.slope != 0.0) d.fail("vertical", "\"x\" takes no bed slope (domain.slope = 0)");
     const auto f = d.reals("body_force", {0.0, 0.0, 0.0}, 3);
     c.body_force = {f[0], f[1], f[2]};
     d.finish();
@@ -342,6 +346,9 @@ Config parse_config(toml::table& doc) {
   c.particles = root.has("particles");
   root.leave_to_others("particles");
   root.finish();
+  if (c.vertical == "x" && !c.scalars.empty())
+    throw ConfigError("key 'domain.vertical': \"x\" is for cases without [[scalars]] (the sediment classes settle "
+                      "along -y onto the bed at y_lo)");
   if (!c.solve_fluid) {
     // Particles alone: nothing of the water is computed, so nothing may depend on it.
     if (!c.particles)

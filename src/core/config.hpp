@@ -36,6 +36,7 @@ struct FaceConfig {
   std::vector<Patch> patches;          // painted over the base type, later patches win
   std::string outflow_pressure = "neumann";  // outflow: "neumann" (convective, flux-corrected) or "dirichlet"
   std::array<double, 3> wall_velocity{0, 0, 0};  // wall: tangential velocity of a moving wall (Couette lid)
+  std::string particles;  // what a Lagrangian particle meets: "wall", "open" or "" (by the type)
 };
 
 struct ScalarConfig {
@@ -61,6 +62,7 @@ struct Config {
   double lx = 1, ly = 1, lz = 1;
   double slope = 0.0;    // bed slope tan(theta), positive: bed descends along +x
   double gravity = 9.81;
+  std::string vertical = "y";  // the axis gravity points down along: "y", or "x" (no scalars)
   std::array<double, 3> body_force{0, 0, 0};  // extra acceleration [m/s2], e.g. a mean pressure gradient
   // [grid]
   int nx = 16, ny = 16, nz = 1;

@@ -34,6 +34,9 @@ Grid Grid::make(int nx, int ny, int nz, double lx, double ly, double lz, std::ve
   }
   for (int j = -g.ng; j < ny + g.ng - 1; ++j) g.dyc[j] = g.yc[j + 1] - g.yc[j];
   g.dyc[ny + g.ng - 1] = g.dyc[ny + g.ng - 2];
+  g.dy_uniform = ly / ny;
+  for (int j = 0; j < ny; ++j)
+    if (std::abs(g.dyf[j] - g.dy_uniform) > 1e-12 * g.dy_uniform) g.dy_uniform = 0;
   return g;
 }
 

@@ -24,6 +24,7 @@ struct Grid {
   double lx = 0, ly = 0, lz = 0;   // domain lengths [m]
   double dx = 0, dz = 0;           // uniform spacings
   std::vector<double> yf;          // ny+1 face heights, yf[0] = 0, yf[ny] = ly
+  double dy_uniform = 0;           // the face spacing when every cell has the same height, else 0
   OffsetVector yc;                 // cell-centre heights, ghosts mirrored about the walls
   OffsetVector dyf;                // cell heights yf[j+1]-yf[j], ghosts mirrored
   OffsetVector dyc;                // centre distance yc[j+1]-yc[j] (at face j+1)

@@ -82,7 +82,14 @@ NodeBrackets brackets_at(const Grid& g, const Decomp& d, const Vec3& x) {
   b.xf = uniform_bracket(sx - 1.0, -ng, d.nxl + ng - 1);
   b.zc = uniform_bracket(sz - 0.5, -ng, d.nzl + ng - 1);
   b.zf = uniform_bracket(sz - 1.0, -ng, d.nzl + ng - 1);
-  // y: centres yc[j] (ghosts mirrored about the walls), faces: v(j) sits at yf[j + 1].
+  // y: centres yc[j] (ghosts mirrored about the walls), faces: v(j) sits at yf[j + 1]. On a
+  // uniform grid the interval is found by division (the search costs most of the coupling).
+  if (g.dy_uniform > 0) {
+    const double sy = x.y / g.dy_uniform;
+    b.yc = uniform_bracket(sy - 0.5, -1, g.ny);
+    b.yf = uniform_bracket(sy - 1.0, -1, g.ny - 1);
+    return b;
+  }
   b.yc = stretched_bracket(x.y, -1, g.ny, [&](int j) { return g.yc[j]; });
   b.yf = stretched_bracket(x.y, -1, g.ny - 1, [&](int j) { return g.yf[static_cast<size_t>(j + 1)]; });
   return b;
@@ -114,12 +121,16 @@ double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3
   return trilinear(c, b.xc, b.yc, b.zc);
 }
 
-Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x) {
-  const Grid& g = *f.grid;
-  const NodeBrackets b = brackets_at(g, *f.decomp, x);
+namespace {
+Vec3 velocity_from(const FluidAtParticles& f, const NodeBrackets& b) {
   Vec3 u{trilinear(*f.u, b.xf, b.yc, b.zc), trilinear(*f.v, b.xc, b.yf, b.zc), 0.0};
-  if (g.nz > 1) u.z = trilinear(*f.w, b.xc, b.yc, b.zf);
+  if (f.grid->nz > 1) u.z = trilinear(*f.w, b.xc, b.yc, b.zf);
   return u;
+}
+}  // namespace
+
+Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x) {
+  return velocity_from(f, brackets_at(*f.grid, *f.decomp, x));
 }
 
 void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const std::vector<Vec3>& impulse, Field& su,
@@ -177,18 +188,20 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
     const double rho_p = p.mass(i) / volume;
     const double d = 2.0 * p.radius[i] / std::cbrt(static_cast<double>(p.weight[i]));  // a real particle's
-    Vec3 uf = fluid_velocity_at(f, p.pos[i]);
+    // The particle's place among the nodes, found once for every field read at it.
+    const NodeBrackets b = brackets_at(*f.grid, *f.decomp, p.pos[i]);
+    Vec3 uf = velocity_from(f, b);
     if (f.nu_t) uf += sgs_velocity(f, p.pos[i], p.id[i], *f.step);
     const double re = norm(uf - p.vel[i]) * d / nu;
-    const double eps = f.volume_fraction ? 1.0 - interpolate_centres(f, *f.volume_fraction, p.pos[i]) : 1.0;
+    const double eps = f.volume_fraction ? 1.0 - trilinear(*f.volume_fraction, b.xc, b.yc, b.zc) : 1.0;
     const double factor = std::visit([re, eps](const auto& law) { return law.factor(re, eps); }, f.drag);
     const double inertia = rho_p / (rho_p + f.added_mass * f.rho);
     r.u_fluid[i] = uf;
     r.rate[i] = inertia * 18.0 * f.mu * factor / (rho_p * d * d);
     r.accel[i] = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
     if (f.grad_p) {  // and the dynamic pressure gradient, the body force that drives the flow
-      const Vec3 gp{interpolate_centres(f, f.grad_p[0], p.pos[i]), interpolate_centres(f, f.grad_p[1], p.pos[i]),
-                    f.grid->nz > 1 ? interpolate_centres(f, f.grad_p[2], p.pos[i]) : 0.0};
+      const Vec3 gp{trilinear(f.grad_p[0], b.xc, b.yc, b.zc), trilinear(f.grad_p[1], b.xc, b.yc, b.zc),
+                    f.grid->nz > 1 ? trilinear(f.grad_p[2], b.xc, b.yc, b.zc) : 0.0};
       r.accel[i] += (-f.rho / rho_p) * (gp - f.body_force);
     }
     if (f.added_mass > 0) {

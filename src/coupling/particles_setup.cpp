@@ -22,7 +22,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   s.box_hi = {c.lx, c.ly, c.lz};
   for (int f = 0; f < kFaces; ++f) {
     const FaceType t = c.faces[f].type;
-    s.face_is_wall[static_cast<size_t>(f)] = t == FaceType::Wall || t == FaceType::FreeSlip;
+    s.face_is_wall[static_cast<size_t>(f)] =
+        c.faces[f].particles.empty() ? t == FaceType::Wall || t == FaceType::FreeSlip : c.faces[f].particles == "wall";
   }
   const auto g = gravity_vector(c);
   s.gravity = {g[0], g[1], g[2]};

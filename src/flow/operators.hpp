@@ -30,8 +30,10 @@ inline Extents make_extents(const Config& c, const Grid& g, const Decomp& d) {
   return e;
 }
 
-// Gravity vector in the bed-aligned frame: g_x = g sin(theta), g_y = -g cos(theta).
+// Gravity vector in the bed-aligned frame: g_x = g sin(theta), g_y = -g cos(theta); along -x
+// when domain.vertical = "x".
 inline std::array<double, 3> gravity_vector(const Config& c) {
+  if (c.vertical == "x") return {-c.gravity, 0.0, 0.0};
   const double theta = std::atan(c.slope);
   return {c.gravity * std::sin(theta), -c.gravity * std::cos(theta), 0.0};
 }

@@ -93,6 +93,23 @@ lo, hi = [s["removed"] * 2500 * math.pi / 6 * dd ** 3 for dd in (1.6e-3, 2.4e-3)
 assert lo < m < hi and abs(m - s["removed_mass"]) <= 1e-9 * m, (m, s["removed_mass"], lo, hi)
 PY
 
+# boundary.x_hi.particles = "wall": the outflow keeps the particles in (a distributor or a screen).
+"$TURBID" run out.toml -q --set time.end=0.15 --set boundary.x_hi.particles=wall --output screen >/dev/null 2>errs \
+  || { fail "screen run"; cat errs; }
+/usr/bin/python3 - screen <<'PY' && pass "an outflow with particles = wall removes none" || fail "screen removed particles"
+import json, sys
+s = json.load(open(sys.argv[1] + "/summary.json"))["particles"]
+assert s["removed"] == 0 and s["wall_contacts"] >= 0 and s["particles"] == s["injected"], s
+PY
+expect_status 2 "particles on a periodic face are refused" -- "$TURBID" check box.toml --set boundary.z_lo.particles=wall
+expect_in_stderr "boundary.z_lo.particles"
+expect_status 2 "domain.vertical = x with a slope is refused" -- "$TURBID" check box.toml --set domain.vertical=x \
+  --set domain.slope=0.1
+expect_in_stderr "key 'domain.vertical'"
+expect_status 2 "domain.vertical = x with scalars is refused" -- "$TURBID" check "$SRC/cases/lock_exchange/case.toml" \
+  --set domain.vertical=x
+expect_in_stderr "key 'domain.vertical'"
+
 # Restart identity with particles (contacts open, injection under way at the split).
 for np in 1 2; do restart_identity $np 40 box.toml -q --set time.end=1 --set output.snapshot_interval=0; done
 
