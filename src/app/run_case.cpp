@@ -254,6 +254,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     }
   }
   // A fresh run takes its folder now, so that a taken one is refused before the set-up.
+  const bool folder_existed = !out_opt.output_dir.empty() && fs::exists(out_opt.output_dir);
   std::string dir = restarted ? "" : open_run_dir(out_opt, comm, rank);
 
   WallTimer setup_timer;
@@ -271,6 +272,17 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   if (particle_case) {
     sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
     couple_to_fluid(*sim.particles, sim.grid, sim.decomp, sim.st, cfg.density, cfg.nu * cfg.density);
+    if (!restarted) {
+      // The injections due at t = 0 and the first forces. An injection that does not fit is an
+      // input error (on every rank alike): the folder this run made, still empty, goes again.
+      try {
+        sim.particles->dem->initialize();
+      } catch (const ConfigError&) {
+        std::error_code ec;
+        if (rank == 0 && !folder_existed) fs::remove(dir, ec);  // removes an empty folder only
+        throw;
+      }
+    }
   }
   DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
   RunProgress prog;
@@ -503,7 +515,6 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     while (prog.samples_done < int(cfg.sample_times.size()) && sim.st.time >= cfg.sample_times[prog.samples_done] - eps_t)
       sample(sample_tag(cfg.sample_times[prog.samples_done++]));
   };
-  if (dem && !restarted) dem->initialize();  // injections due at t = 0, contact forces
   if (!restarted) {
     diagnostics_row();
     samples_due();

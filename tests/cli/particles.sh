@@ -93,6 +93,12 @@ lo, hi = [s["removed"] * 2500 * math.pi / 6 * dd ** 3 for dd in (1.6e-3, 2.4e-3)
 assert lo < m < hi and abs(m - s["removed_mass"]) <= 1e-9 * m, (m, s["removed_mass"], lo, hi)
 PY
 
+# An insertion that cannot fit is an input error with nothing written (issue 29, item 11).
+expect_status 2 "an injection that does not fit is refused" -- "$TURBID" run box.toml -q --output nofit \
+  --set particles.injection.0.count=100000
+expect_in_stderr "particles fit without overlap"
+[ ! -e nofit ] && pass "nothing written" || fail "nofit was created"
+
 # boundary.x_hi.particles = "wall": the outflow keeps the particles in (a distributor or a screen).
 "$TURBID" run out.toml -q --set time.end=0.15 --set boundary.x_hi.particles=wall --output screen >/dev/null 2>errs \
   || { fail "screen run"; cat errs; }
