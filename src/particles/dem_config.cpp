@@ -139,11 +139,17 @@ void read_dem_models(TableReader& d, DemCase& c) {
     if (modes != 1) t.fail("count", "give exactly one of count, number_rate, mass_rate (> 0)");
     j.start = t.real("start", 0.0, Range::nonnegative());
     j.stop = t.real("stop", c.t_end, Range::nonnegative());
+    if (j.count == 0 && j.stop < j.start)
+      t.fail("stop", "is before start = " + std::to_string(j.start) + " s: the injector would never inject");
     j.interval = t.real("interval", 1e-3, Range::positive());
     j.max_attempts = static_cast<int>(t.integer("max_attempts", 200, Range::closed(1, 1e6)));
     j.seed = static_cast<uint64_t>(t.integer("seed", 12345 + in, Range::nonnegative()));
     t.finish();
     const double scale = std::cbrt(j.parcel);
+    for (int k = 0; k < 3; ++k)
+      if (scale * max_diameter(j.size) > s.box_hi[k] - s.box_lo[k])
+        t.fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max",
+               "the (simulated) particle is larger than the domain along " + std::string(1, "xyz"[k]));
     d_max_all = std::max(d_max_all, scale * max_diameter(j.size));
     d_min_all = std::min(d_min_all, scale * min_diameter(j.size));
     v_inj = std::max(v_inj, norm(j.velocity));

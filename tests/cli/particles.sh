@@ -93,6 +93,13 @@ lo, hi = [s["removed"] * 2500 * math.pi / 6 * dd ** 3 for dd in (1.6e-3, 2.4e-3)
 assert lo < m < hi and abs(m - s["removed_mass"]) <= 1e-9 * m, (m, s["removed_mass"], lo, hi)
 PY
 
+# Issue 29, item 12: an injector that stops before it starts, a particle larger than the domain.
+expect_status 2 "an injector stopping before its start is refused" -- "$TURBID" check box.toml \
+  --set particles.injection.1.start=0.2 --set particles.injection.1.stop=0.1
+expect_in_stderr "particles.injection[1].stop"
+expect_status 2 "a particle larger than the domain is refused" -- "$TURBID" check box.toml \
+  --set particles.injection.1.diameter=0.05
+expect_in_stderr "larger than the domain"
 # An insertion that cannot fit is an input error with nothing written (issue 29, item 11).
 expect_status 2 "an injection that does not fit is refused" -- "$TURBID" run box.toml -q --output nofit \
   --set particles.injection.0.count=100000
