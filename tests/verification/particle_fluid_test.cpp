@@ -171,6 +171,31 @@ TEST(ParticleFluid, SchillerNaumannTerminalVelocityAndHistory) {
   EXPECT_LT(worst, 2e-5);  // measured 3.6e-6 (the rate frozen over each DEM step of 7e-7 s)
 }
 
+// Stiff drag at the LES step: a 12 um quartz grain (response time 2.5e-5 s) settling in still
+// water with two-way coupling, stepped with fluid steps of 1 ms (the paper channel's LES steps
+// are 2-5 ms), reaches the Schiller-Naumann terminal velocity and stays there, with no
+// instability of the drag at 40 response times per step: within 2e-3 from the fifth step on
+// (the issue asks 1 %; measured 3.3e-4, the water the grain drags down with it in two-way
+// coupling; the exponential kick itself is exact for the drag held over a DEM sub-step).
+TEST(ParticleFluid, TwelveMicronsAtTheLesStep) {
+  std::string text = settling_case("schiller_naumann", 0.0);
+  text.replace(text.find("coupling = \"one_way\""), 20, "coupling = \"two_way\"");
+  text.replace(text.find("diameter = 100e-6"), 17, "diameter = 12e-6");
+  auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
+  DemSystem& dem = *sim->particles->dem;
+  dem.initialize();
+  const double d = 12e-6, mu = kNu * kRho;
+  const double wt = SchillerNaumann{}.terminal_velocity({d, kRhoP}, {kRho, mu, kG});
+  double worst = 0;
+  for (int n = 1; n <= 50; ++n) {
+    testing::coupled_step(*sim, 1e-3);
+    if (n >= 5) worst = std::max(worst, std::abs(-dem.particles().vel[0].y / wt - 1.0));
+  }
+  std::printf("12 um at 1 ms fluid steps: terminal velocity %.6e m/s (law %.6e), worst relative error after 5 steps %.2e\n",
+              -dem.particles().vel[0].y, wt, worst);
+  EXPECT_LT(worst, 2e-3);
+}
+
 TEST(ParticleFluid, RelaxesToAUniformStream) {
   const double u0 = 0.05;
   Sphere s = release("stokes", u0);
