@@ -1,7 +1,8 @@
 // SGS viscosity models against hand results for a uniform shear u = S y:
 //  - Smagorinsky: |S| = sqrt(2 S_ij S_ij) = S, so nu_t = (C_s Delta)^2 S exactly;
 //  - with van Driest damping next to a no-slip bed the length is multiplied by
-//    1 - exp(-y+/A+), with u_tau = sqrt(nu S) for this profile;
+//    1 - exp(-y+/A+), with u_tau = sqrt(nu S) for this profile; on every damped wall (bed, top,
+//    x and z walls, not a free-slip top) with y+ to the nearest one, cell by cell (below);
 //  - WALE vanishes in pure shear (Nicoud & Ducros 1999, its design property), and takes its
 //    hand value for two linear fields with strain and rotation (below).
 #include <gtest/gtest.h>
@@ -173,4 +174,157 @@ TEST(Sgs, WaleMatchesHandValue2d) {
   // Achieved: 4.4e-16; the same 4e-15 as in 3-D. The 3-D filter width here would be off by a
   // factor (dz / sqrt(dx dy))^(2/3) on nu_t, O(1) for these cells.
   EXPECT_LT(err, 4e-15);
+}
+
+// Van Driest damping on every wall the model damps. The Smagorinsky length is l = C_s Delta D with
+// D = 1 - exp(-y+/A+), A+ = 25 (the documented default), y+ = min over the damped walls of
+// (distance to that wall) u_tau / nu; a free-slip face, an inflow or an outflow is not damped. The
+// friction velocity of a wall is the viscous-sublayer estimate u_tau = sqrt(nu |u_t| / d_n) from the
+// tangential speed |u_t| at the first cell centre, distance d_n from the wall: per (x, z) column for
+// the bed and the top (d_n = yc[0], ly - yc[ny-1]), averaged over the face with weights dyf for the x
+// and z walls (d_n = dx/2, dz/2). The fields below are linear, so the face-to-centre averages the
+// model takes are exact and |u_t| is the field's value at the centre.
+//
+// The model's nu_t with damping divided by its nu_t without (the same field, van_driest = false)
+// is D^2 at every cell, next to the walls included (there the ghosts change the strain, which the
+// ratio cancels). D is computed here, cell by cell, from the walls' hand friction velocities.
+namespace {
+constexpr double kNuVd = 1e-5, kAPlus = 25.0;
+
+std::string van_driest_case(bool damped, const std::string& boundary) {
+  return R"(
+[domain]
+length = [0.4, 0.2, 0.3]
+gravity = 0.0
+[grid]
+cells = [6, 16, 12]
+stretching = "tanh_both"
+beta = 1.5
+[fluid]
+viscosity = 1.0e-5
+[time]
+end = 1.0
+[les]
+model = "smagorinsky"
+van_driest = )" + std::string(damped ? "true" : "false") + R"(
+[boundary]
+)" + boundary;
+}
+
+double utau(double speed, double dn) { return std::sqrt(kNuVd * std::abs(speed) / dn); }
+
+// A wall as the hand computation sees it: its friction velocity where the cell (i, j, k) is, and
+// the cell's distance to it.
+struct HandWall {
+  const char* name;
+  std::function<double(int, int, int)> utau_at, distance;
+};
+
+// Compares the damping of the model with the hand D on every cell (the difference of D^2, which lies
+// in [0, 1]); also checks that every wall is the nearest one (in wall units) for some cells where
+// leaving it out would change D^2 by more than 0.01, so that losing any one wall's damping fails.
+void check_damping(const std::string& boundary, const Fn3& fu, const Fn3& fw, const std::vector<HandWall>& walls) {
+  auto damped = make_sim(van_driest_case(true, boundary));
+  auto plain = make_sim(van_driest_case(false, boundary));
+  const auto zero = [](double, double, double) { return 0.0; };
+  for (Simulation* s : {damped.get(), plain.get()}) {
+    set_velocity(*s, fu, zero, fw);
+    update_sgs(*s);
+  }
+  const Grid& g = damped->grid;
+  auto d2_without = [&](int i, int j, int k, int skip) {
+    double yp = 1e300;
+    for (int w = 0; w < int(walls.size()); ++w)
+      if (w != skip) yp = std::min(yp, walls[w].distance(i, j, k) * walls[w].utau_at(i, j, k) / kNuVd);
+    const double dmp = 1.0 - std::exp(-yp / kAPlus);
+    return dmp * dmp;
+  };
+  double worst = 0.0, dmin = 1.0, dmax = 0.0;
+  std::vector<double> sensitivity(walls.size(), 0.0);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const double undamped = plain->st.nu_t(i, j, k);
+        ASSERT_GT(undamped, 0.0) << i << " " << j << " " << k;
+        const double want = d2_without(i, j, k, -1);
+        worst = std::max(worst, std::abs(damped->st.nu_t(i, j, k) / undamped - want));
+        dmin = std::min(dmin, want);
+        dmax = std::max(dmax, want);
+        for (std::size_t w = 0; w < walls.size(); ++w)
+          sensitivity[w] = std::max(sensitivity[w], std::abs(d2_without(i, j, k, int(w)) - want));
+      }
+  std::printf("van Driest: D^2 in [%.3g, %.3f], largest error of D^2 %.2e\n", dmin, dmax, worst);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    std::printf("  without the %s's damping D^2 would change by up to %.3f\n", walls[w].name, sensitivity[w]);
+    EXPECT_GT(sensitivity[w], 0.01) << walls[w].name << " is nowhere the nearest wall: the test cannot see it";
+  }
+  // Achieved: 8.9e-16 and 7.8e-16 (the model's exp is core/fast_pow.hpp's, within an ulp or two of
+  // std::exp). 5e-15 is ~6x that; losing a wall changes D^2 by up to 0.6-0.97 here, A+ x 0.9 by 0.05.
+  EXPECT_LT(worst, 5e-15);
+}
+}  // namespace
+
+// A duct along x: no-slip bed, top and side walls z_lo, z_hi; u = U0 + a y + b z (all positive),
+// so every wall has its own friction velocity: per column (varying with z) at the bed and the
+// top, face-averaged (the dyf-weighted mean over y) at the side walls.
+TEST(Sgs, VanDriestDampingOnBedTopAndSideWalls) {
+  const std::string boundary = R"(x_lo = { type = "periodic" }
+x_hi = { type = "periodic" }
+y_lo = { type = "wall" }
+y_hi = { type = "wall" }
+z_lo = { type = "wall" }
+z_hi = { type = "wall" }
+)";
+  constexpr double u0 = 0.02, a = 0.5, b = 0.2;
+  auto fu = [](double, double y, double z) { return u0 + a * y + b * z; };
+  auto fw = [](double, double, double) { return 0.0; };
+  auto sim = make_sim(van_driest_case(true, boundary));
+  const Grid g = sim->grid;
+  auto zc = [g](int k) { return g.z_centre(k); };
+  auto side_utau = [g, fu](double z) {  // dyf-weighted mean of the first-cell estimate over the face
+    double s = 0.0;
+    for (int j = 0; j < g.ny; ++j) s += utau(fu(0, g.yc[j], z), 0.5 * g.dz) * g.dyf[j];
+    return s / g.ly;
+  };
+  const double utau_zlo = side_utau(zc(0)), utau_zhi = side_utau(zc(g.nz - 1));
+  const std::vector<HandWall> walls = {
+      {"bed", [=](int, int, int k) { return utau(fu(0, g.yc[0], zc(k)), g.yc[0]); },
+       [=](int, int j, int) { return g.yc[j]; }},
+      {"top", [=](int, int, int k) { return utau(fu(0, g.yc[g.ny - 1], zc(k)), g.ly - g.yc[g.ny - 1]); },
+       [=](int, int j, int) { return g.ly - g.yc[j]; }},
+      {"z_lo wall", [=](int, int, int) { return utau_zlo; }, [=](int, int, int k) { return zc(k); }},
+      {"z_hi wall", [=](int, int, int) { return utau_zhi; }, [=](int, int, int k) { return g.lz - zc(k); }},
+  };
+  check_damping(boundary, fu, fw, walls);
+}
+
+// A box closed in x: no-slip walls x_lo, x_hi and bed, a free-slip top (not damped: the hand D
+// leaves it out), periodic in z; w = W0 + a x + b y, tangential to all three walls.
+TEST(Sgs, VanDriestDampingOnEndWallsNotOnFreeSlipTop) {
+  const std::string boundary = R"(x_lo = { type = "wall" }
+x_hi = { type = "wall" }
+y_lo = { type = "wall" }
+y_hi = { type = "free_slip" }
+z_lo = { type = "periodic" }
+z_hi = { type = "periodic" }
+)";
+  constexpr double w0 = 0.02, a = 0.3, b = 0.4;
+  auto fu = [](double, double, double) { return 0.0; };
+  auto fw = [](double x, double y, double) { return w0 + a * x + b * y; };
+  auto sim = make_sim(van_driest_case(true, boundary));
+  const Grid g = sim->grid;
+  auto xc = [g](int i) { return g.x_centre(i); };
+  auto end_utau = [g, fw](double x) {
+    double s = 0.0;
+    for (int j = 0; j < g.ny; ++j) s += utau(fw(x, g.yc[j], 0), 0.5 * g.dx) * g.dyf[j];
+    return s / g.ly;
+  };
+  const double utau_xlo = end_utau(xc(0)), utau_xhi = end_utau(xc(g.nx - 1));
+  const std::vector<HandWall> walls = {
+      {"bed", [=](int i, int, int) { return utau(fw(xc(i), g.yc[0], 0), g.yc[0]); },
+       [=](int, int j, int) { return g.yc[j]; }},
+      {"x_lo wall", [=](int, int, int) { return utau_xlo; }, [=](int i, int, int) { return xc(i); }},
+      {"x_hi wall", [=](int, int, int) { return utau_xhi; }, [=](int i, int, int) { return g.lx - xc(i); }},
+  };
+  check_damping(boundary, fu, fw, walls);
 }
