@@ -40,3 +40,36 @@ restart_identity() {
   done
   [ $same = 1 ] && pass "restart is bit-identical on $np rank(s)" || fail "restart differs on $np rank(s)"
 }
+# same_outputs STRAIGHT CONTINUED STOPS WHAT: a run continued from checkpoints (folder CONTINUED,
+# stopped and restarted at the steps in STOPS, space-separated) wrote the outputs of the run that
+# never stopped (STRAIGHT), bit for bit as far as they are text: every timeseries.csv row the same
+# string, in order, once the row each stop adds at its own step is left out (a stop writes one
+# unless a row is due there anyway), and every summary.json entry equal except the run's timings and
+# identity (command line, start time, wall and CPU seconds, speed, phase times).
+same_outputs() {
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY' && pass "$4" || fail "$4"
+import json, sys
+straight, cont, stops = sys.argv[1], sys.argv[2], {int(s) for s in sys.argv[3].split()}
+rows = lambda d: open(d + "/timeseries.csv").read().splitlines()
+a, b = rows(straight), rows(cont)
+step = b[0].split(",").index("step")
+steps_a = {r.split(",")[step] for r in a[1:]}
+pending = {str(s) for s in stops} - steps_a  # each stop's own row, once
+kept = [b[0]]
+for r in b[1:]:
+    if r.split(",")[step] in pending:
+        pending.discard(r.split(",")[step])
+    else:
+        kept.append(r)
+b = kept
+assert len(a) > 3 and a == b, f"timeseries differ ({len(a)} and {len(b)} lines):\n" + "\n".join(
+    f"  {x}\n  {y}" for x, y in zip(a, b) if x != y)
+volatile = {"command_line", "start_time", "wall_seconds", "cpu_seconds_rank0", "cell_steps_per_second",
+            "step_phase_seconds"}
+sa, sb = (json.load(open(d + "/summary.json")) for d in (straight, cont))
+keys = set(sa) | set(sb)
+diff = {k: (sa.get(k), sb.get(k)) for k in keys - volatile if sa.get(k) != sb.get(k)}
+assert not diff, f"summaries differ: {diff}"
+print(f"  {len(a) - 1} timeseries rows and {len(keys - volatile)} summary entries identical")
+PY
+}

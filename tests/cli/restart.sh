@@ -1,12 +1,17 @@
 # Checkpoint/restart continues bit for bit on the same rank count and process grid: 40 steps straight equal 20
 # steps, a restart, and 20 more (the checkpoint files, which hold every field with its ghosts,
-# the budgets and the counters, must be byte-identical); on another one, to round-off. A SIGTERM writes a checkpoint and exits
-# with 128+15, and the run can be finished from it.
+# the budgets and the counters, must be byte-identical, and so must the outputs: every timeseries
+# row, the summary's front speed, Froude number and budgets); on another one, to round-off. A
+# SIGTERM writes a checkpoint and exits with 128+15, and the run finished from it is the run that
+# never stopped.
 source "$(dirname "$0")/common.inc"
 CASE=$SRC/cases/lock_exchange/case.toml
 COMMON=(--set grid.cells=[64,16,1] --set domain.length=[0.8,0.1,0.0125] --set output.plots=false -q)
 cd "$WORK"
-for np in 1 2; do restart_identity $np 40 "$CASE" "${COMMON[@]}"; done
+for np in 1 2; do
+  restart_identity $np 40 "$CASE" "${COMMON[@]}"
+  same_outputs straight$np split$np 20 "the continued run's timeseries and summary are the straight run's ($np rank(s))"
+done
 
 # A checkpoint continues on another process grid and on another rank count: each cell of the new
 # blocks, ghosts included, comes from the block that wrote it. The continued runs agree with the
@@ -56,6 +61,7 @@ expect_status 0 "--restart RUN alone continues" -- "$TURBID" run --restart alone
 same=1
 for f in straight1/checkpoint/rank_*.bin; do cmp -s "$f" "alone/checkpoint/$(basename "$f")" || same=0; done
 [ $same = 1 ] && pass "and is bit-identical to the straight run" || fail "restart alone differs from the straight run"
+same_outputs straight1 alone 20 "and wrote the straight run's timeseries and summary"
 cmp -s first.toml alone/config.resolved.toml && [ -f alone/config.resolved.part2.toml ] \
   && pass "config.resolved.toml of the first part kept, part2 added" || fail "config.resolved files"
 [ "$(grep -c '^# .*turbid' alone/run.log)" = 2 ] && pass "run.log has both parts" || fail "run.log"
@@ -64,7 +70,8 @@ expect_status 0 "--allow-changes accepts a change" -- "$TURBID" run --restart al
   --set time.max_steps=44 --allow-changes
 expect_in_stderr "the restart changes fluid.viscosity"
 
-# SIGTERM: checkpoint and clean exit, then continue to the end.
+# SIGTERM: checkpoint and clean exit at whatever step the signal finds, then continue 50 steps
+# further, which must give the outputs of as many steps straight.
 "$TURBID" run "$CASE" "${COMMON[@]}" --set time.end=1000 --output sig >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 50); do [ -f sig/timeseries.csv ] && [ "$(wc -l < sig/timeseries.csv)" -gt 3 ] && break; sleep 0.2; done
@@ -73,6 +80,12 @@ wait $pid
 status=$?
 [ $status = 143 ] && pass "SIGTERM exits with 143" || fail "SIGTERM exit status $status"
 [ -f sig/checkpoint/rank_0000.bin ] && pass "SIGTERM wrote a checkpoint" || fail "no checkpoint after SIGTERM"
-"$TURBID" run "$CASE" "${COMMON[@]}" --set time.end=1000 --set time.max_steps=400 --restart sig/checkpoint >/dev/null 2>&1 \
-  && pass "run continues from the signal checkpoint" || fail "restart after SIGTERM failed"
+stop=$(json sig/summary.json steps | cut -d. -f1)
+"$TURBID" run "$CASE" "${COMMON[@]}" --set time.end=1000 --set time.max_steps=$((stop + 50)) --restart sig/checkpoint \
+  >/dev/null 2>&1 && pass "run continues from the signal checkpoint (stopped at step $stop)" || fail "restart after SIGTERM failed"
+[ "$(json sig/summary.json steps | cut -d. -f1)" = $((stop + 50)) ] && pass "and goes on to step $((stop + 50))" \
+  || fail "the continued run stopped at step $(json sig/summary.json steps)"
+"$TURBID" run "$CASE" "${COMMON[@]}" --set time.end=1000 --set time.max_steps=$((stop + 50)) --output straight_sig \
+  >/dev/null 2>&1 || fail "$((stop + 50)) steps straight"
+same_outputs straight_sig sig "$stop" "the run finished after SIGTERM wrote the outputs of the run that never stopped"
 finish
