@@ -2,8 +2,9 @@
 // domain through it. The reference is the same vortex in a domain twice as long (same cells, same
 // fixed step), whose outflow is far away; where the two domains overlap, their difference is what
 // the outflow of the short one sends back into the flow (in incompressible flow through the
-// pressure, at once, and through the boundary values). Measured relative to the vortex's peak
-// disturbance speed.
+// pressure, at once, and through the boundary values), and on the face x = L, how far the
+// convected boundary value is from the velocity that should pass there. Measured relative to the
+// vortex's peak disturbance speed.
 //
 // Set-up: 2-D channel L x H = 2 x 1 m, free-slip bed and top, uniform inflow U = 0.1 m/s at x_lo,
 // convective outflow at x_hi, no SGS model, nu = 1e-5 m2/s (U R / nu = 1000; the vortex's decay
@@ -88,6 +89,15 @@ double difference(const Simulation& a, const Simulation& ref) {
   return worst;
 }
 
+// Largest |u_b - u_ref| on the outflow face x = L: the boundary value the convective condition
+// predicts against the velocity the long domain has there.
+double outflow_difference(const Simulation& a, const Simulation& ref) {
+  double worst = 0.0;
+  const int i = a.grid.nx - 1;  // u(nx - 1) sits on x = (nx) dx = L
+  for (int j = 0; j < a.grid.ny; ++j) take(worst, std::abs(a.st.u(i, j, 0) - ref.st.u(i, j, 0)));
+  return worst;
+}
+
 // Largest disturbance speed |u - U|, |v| over the first nx cells of a domain.
 double disturbance(const Simulation& a, int nx) {
   double worst = 0.0;
@@ -110,19 +120,20 @@ TEST(ConvectiveOutflow, VortexLeavesWithSmallReflection) {
   // The sampled peak, within the grid's resolution of it.
   ASSERT_NEAR(disturbance(*sim, sim->grid.nx), peak, 0.05 * peak);
   const double dt = 0.02;  // CFL (U + A) dt / dx = 0.16
-  double during = 0.0;
+  double during = 0.0, at_outflow = 0.0;
   for (int n = 0; n < 700; ++n) {  // to t = 14 s
     advance(*sim, dt);
     advance(*ref, dt);
     take(during, difference(*sim, *ref));
+    take(at_outflow, outflow_difference(*sim, *ref));
   }
   const double after = difference(*sim, *ref);
   // The reference's vortex is 6 R beyond x = L by now: the shared region is quiet there (achieved
   // 4.9e-4 of the peak, the dispersive trail of the vortex), well below what is measured.
   const double ref_left = disturbance(*ref, sim->grid.nx);
   std::printf("outflow reflection (of the vortex's peak speed): largest during the passage %.3e, left after it "
-              "%.3e; the reference's disturbance left in [0, L] %.1e\n",
-              during / peak, after / peak, ref_left / peak);
+              "%.3e; outflow velocity error %.3e; the reference's disturbance left in [0, L] %.1e\n",
+              during / peak, after / peak, at_outflow / peak, ref_left / peak);
   ASSERT_LT(ref_left, 0.01 * peak);
   // Achieved: 0.124 of the peak at most while the vortex crosses x = L (t = 8-9 s; the boundary
   // changes the flow next to it), and 0.048 left at t = 14 s. What is left is a wave packet of v
@@ -135,5 +146,10 @@ TEST(ConvectiveOutflow, VortexLeavesWithSmallReflection) {
   // during and 2.5 after.
   EXPECT_LT(during, 0.25 * peak);
   EXPECT_LT(after, 0.10 * peak);
+  // The outflow's normal velocity follows the long domain's at x = L to 5.7e-3 of the peak at
+  // worst (the fixed phase speed U ignores the vortex's own velocity). This is the sharpest
+  // measure of the condition itself: a phase speed x 1.1 gives 3.3e-2, x 1.25 8.0e-2, x 0.8
+  // 9.0e-2. Bound 1.5e-2, 2.6x the achieved value.
+  EXPECT_LT(at_outflow, 1.5e-2 * peak);
   EXPECT_LT(max_divergence(*sim), 1e-10);
 }
