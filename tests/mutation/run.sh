@@ -5,9 +5,10 @@
 # that caught it, or "survived". The real tree is never modified: the copy is `git archive` of a
 # commit (default HEAD, so uncommitted changes are not in it) in a temporary folder.
 #
-# Usage: bash tests/mutation/run.sh [-j JOBS] [-c COMMIT] [-k] [NAME...]
+# Usage: bash tests/mutation/run.sh [-j JOBS] [-c COMMIT] [-f FILE] [-k] [NAME...]
 #   -j JOBS   parallel compile jobs (default 1)
 #   -c COMMIT the commit to mutate (default HEAD)
+#   -f FILE   the mutants of FILE (one a line, as in MUTANTS below; # comments) instead of the list
 #   -k        keep the temporary folder (printed at the end)
 #   NAME...   only these mutants (default: all)
 # A mutant is caught when a test fails or when the tier runs past its time limit (3x the
@@ -20,12 +21,14 @@ ROOT=$(pwd)
 JOBS=1
 COMMIT=HEAD
 KEEP=0
-while getopts "j:c:k" opt; do
+LIST=
+while getopts "j:c:f:k" opt; do
   case $opt in
     j) JOBS=$OPTARG ;;
     c) COMMIT=$OPTARG ;;
+    f) LIST=$OPTARG ;;
     k) KEEP=1 ;;
-    *) sed -n '2,16p' "$0"; exit 2 ;;
+    *) sed -n '2,17p' "$0"; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -50,12 +53,16 @@ MUTANTS=(
   "buoyancy_mixture|src/sediment/classes.cpp|s#const std::vector<double> w\[1\] = {excess_density_ratio};#const std::vector<double> w[1] = {std::vector<double>(a.size(), 1.0)};#|mixture buoyancy without the classes' excess density ratios"
   "poisson_eigenvalue|src/flow/line_transform.cpp|s#return -(2.0 - 2.0 \* std::cos(theta)) / (h \* h);#return -(2.0 - 2.0 * std::cos(theta)) / (1.1 * h * h);#|Poisson operator: x and z eigenvalues x 1/1.1"
   "poisson_stretched_y|src/flow/poisson_fft.cpp|s#a_\[j\] = j > 0 ? 1.0 / (g.dyc\[j - 1\] \* g.dyf\[j\]) : 0.0;#a_[j] = j > 0 ? 1.0 / (g.dyc[j] * g.dyf[j]) : 0.0;#|Poisson operator: the lower y coupling with the upper centre distance (wrong on a stretched grid)"
-  "outflow_phase_speed|src/flow/outflow.cpp|s#const double cfl = std::min(1.0, uc \* dt / h);#const double cfl = std::min(1.0, 0.5 * uc * dt / h);#|convective outflow at half the phase speed"
+  "outflow_phase_speed|src/flow/outflow.cpp|s#const double cfl = std::min(1.0, uc \* dt / h);#const double cfl = std::min(1.0, 1.25 * uc * dt / h);#|convective outflow phase speed x 1.25"
+  "outflow_balance_sign|src/flow/outflow.cpp|s#if (fc.type\[c\] == FaceType::Outflow) ub\[f\]\[c\] += out \* correction;#if (fc.type[c] == FaceType::Outflow) ub[f][c] -= out * correction;#|outflow flux correction with the wrong sign"
   "drag_schiller_naumann|src/coupling/fluid_forces.cpp|s#return re > 0 ? SchillerNaumann::drag_coefficient(re) \* re / 24.0 : 1.0;#return re > 0 ? SchillerNaumann::drag_coefficient(re) * re / 26.4 : 1.0;#|particle drag (Schiller-Naumann) x 1/1.1"
   "drag_ergun|src/coupling/fluid_forces.cpp|s#return 150.0 \* (1.0 - eps) / (18.0 \* eps) + 1.75 \* re / 18.0;#return 165.0 * (1.0 - eps) / (18.0 * eps) + 1.75 * re / 18.0;#|Gidaspow's Ergun branch 150 -> 165"
   "drag_wen_yu|src/coupling/fluid_forces.cpp|s#std::pow(eps, -2.65)#std::pow(eps, -2.4)#|Wen-Yu voidage exponent -2.65 -> -2.4"
   "drag_di_felice|src/coupling/fluid_forces.cpp|s#const double chi = 3.7 - 0.65 \* std::exp#const double chi = 3.7 - 0.715 * std::exp#|Di Felice chi: 0.65 -> 0.715 (x 1.1)"
 )
+if [ -n "$LIST" ]; then
+  mapfile -t MUTANTS < <(grep -v '^[[:space:]]*\(#\|$\)' "$LIST")
+fi
 
 TMP=$(mktemp -d /tmp/turbid-mutation.XXXXXX)
 cleanup() { if [ $KEEP = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi; }
