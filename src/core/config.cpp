@@ -346,6 +346,35 @@ Config parse_config(toml::table& doc) {
   c.particles = root.has("particles");
   root.leave_to_others("particles");
   root.finish();
+  // A run that could never finish: more than 1e9 steps of a fixed time.dt, or of the advective
+  // limit of the fastest inflow (issue 29, item 12: time.dt = 1e-300, an inflow of 1e12 m/s).
+  {
+    char b[240];
+    if (c.dt_fixed > 0 && c.t_end / c.dt_fixed > 1e9) {
+      std::snprintf(b, sizeof b, "key 'time.dt': %g s would take %.3g steps to time.end = %g s; at most 1e9", c.dt_fixed,
+                    c.t_end / c.dt_fixed, c.t_end);
+      throw ConfigError(b);
+    }
+    const std::vector<double> yf =
+        c.stretching == "faces" ? c.y_faces : stretched_faces(c.stretching, c.ny, c.ly, c.stretch_beta);
+    double h = c.lx / c.nx;
+    if (c.nz > 1) h = std::min(h, c.lz / c.nz);
+    for (int j = 0; j < c.ny; ++j) h = std::min(h, yf[size_t(j + 1)] - yf[size_t(j)]);
+    for (int f = 0; f < kFaces; ++f)
+      for (size_t q = 0; q < c.faces[f].patches.size(); ++q) {
+        const Patch& p = c.faces[f].patches[q];
+        const double steps = p.type == FaceType::Inflow ? c.t_end * 1.5 * p.velocity / (c.cfl * h) : 0.0;
+        if (c.dt_fixed == 0 && steps > 1e9) {
+          // A whole-face inflow is the face's first patch; painted patches follow it.
+          const int whole = c.faces[f].type == FaceType::Inflow ? 1 : 0;
+          const std::string key = q < size_t(whole) ? std::string(face_name(f)) + ".velocity"
+                                                    : std::string(face_name(f)) + ".patch[" + std::to_string(q - whole) + "].velocity";
+          std::snprintf(b, sizeof b, "key 'boundary.%s': %g m/s through cells of %.3g m would take %.3g steps to "
+                        "time.end = %g s (cfl %g); at most 1e9", key.c_str(), p.velocity, h, steps, c.t_end, c.cfl);
+          throw ConfigError(b);
+        }
+      }
+  }
   if (c.vertical == "x" && !c.scalars.empty())
     throw ConfigError("key 'domain.vertical': \"x\" is for cases without [[scalars]] (the sediment classes settle "
                       "along -y onto the bed at y_lo)");

@@ -21,6 +21,13 @@ check_refused "time.end of 1e30 s against a 0.25 s output interval" output.inter
 check_refused "time.end of 1e30 s against a 5 s snapshot interval" output.snapshot_interval -- --set time.end=1e30 \
   --set output.interval=1e23
 
+# Runs that could never finish (issue 29, item 12): a fixed step of 1e-300 s, an inflow of 1e12 m/s.
+check_refused "time.dt = 1e-300 s" time.dt -- --set time.dt=1e-300
+timeout 60 "$TURBID" run "$SRC/cases/paper_channel/case.toml" -q --output refused \
+  --set 'boundary.x_lo.patch.0.velocity=1e12' >"$WORK/out" 2>"$WORK/err"
+[ $? = 2 ] && pass "an inflow of 1e12 m/s is refused (exit 2)" || fail "an inflow of 1e12 m/s ran"
+expect_in_stderr "key 'boundary.x_lo.patch[0].velocity'"
+[ ! -e refused ] && pass "nothing written" || { fail "a run folder was written"; rm -rf refused; }
 # A process grid of more ranks than the run has (the old dem.px = 3 aborted inside MPI and left a
 # folder): refused on 1 and 2 ranks for a particle-only case, and `check` names the rank count it
 # needs, or refuses a grid.ranks that cannot hold the grid or the particles' halo.
