@@ -131,12 +131,14 @@ std::string sample_tag(double t) {
 }
 
 
-// Picks and creates the run folder on rank 0 (prepare_run_dir); everyone learns it, or the error.
-std::string open_run_dir(const RunOptions& o, MPI_Comm comm, int rank) {
+// Picks and creates the run folder on rank 0 (prepare_run_dir) and claims it for this run (lock);
+// everyone learns it, or the error.
+std::string open_run_dir(const RunOptions& o, MPI_Comm comm, int rank, RunLock& lock) {
   std::string dir, error;
   if (rank == 0) {
     try {
       dir = prepare_run_dir(o);
+      lock.claim(dir);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -255,7 +257,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   }
   // A fresh run takes its folder now, so that a taken one is refused before the set-up.
   const bool folder_existed = !out_opt.output_dir.empty() && fs::exists(out_opt.output_dir);
-  std::string dir = restarted ? "" : open_run_dir(out_opt, comm, rank);
+  RunLock lock;  // released when the run ends, however it ends
+  std::string dir = restarted ? "" : open_run_dir(out_opt, comm, rank, lock);
 
   WallTimer setup_timer;
   // FFT plans: FFTW_MEASURE picks them by timing, so two runs could execute different (equally
@@ -279,6 +282,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
         sim.particles->dem->initialize();
       } catch (const ConfigError&) {
         std::error_code ec;
+        lock.release();
         if (rank == 0 && !folder_existed) fs::remove(dir, ec);  // removes an empty folder only
         throw;
       }
@@ -303,7 +307,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
       throw ConfigError("--restart " + opt.restart + ": " + broadcast_string(error, comm, first) +
                         " (continue with --restart RUN alone, or give the case file the run's --set overrides, on "
                         "the rank count of the original run)");
-    dir = open_run_dir(out_opt, comm, rank);
+    dir = open_run_dir(out_opt, comm, rank, lock);
   }
   // The first part's resolved configuration stays config.resolved.toml; each restart adds
   // config.resolved.partN.toml (N = 2, 3, ...).

@@ -1,5 +1,12 @@
 #include "io/run_dir.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +45,49 @@ void write_file_atomic(const std::string& path, const std::string& text) {
     if (!f) throw std::runtime_error("cannot write " + tmp);
   }
   fs::rename(tmp, path);
+}
+
+namespace {
+std::string host_name() {
+  char h[256] = {};
+  if (gethostname(h, sizeof h - 1) != 0) return "unknown";
+  return h;
+}
+}  // namespace
+
+void RunLock::claim(const std::string& dir) {
+  const std::string path = dir + "/.turbid.lock";
+  const std::string me = std::to_string(static_cast<long>(getpid())) + " " + host_name() + "\n";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      const bool ok = ::write(fd, me.data(), me.size()) == static_cast<ssize_t>(me.size());
+      ::close(fd);
+      if (!ok) throw std::runtime_error("cannot write " + path);
+      path_ = path;
+      return;
+    }
+    if (errno != EEXIST) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+    // Held: by a live run (refused), or left by one that died (taken over once).
+    long pid = 0;
+    std::string host;
+    std::ifstream(path) >> pid >> host;
+    const bool alive = host == host_name() && pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+    if (alive || (host != host_name() && !host.empty()))
+      throw ConfigError("output folder '" + dir + "' is in use by another run (process " + std::to_string(pid) + " on " +
+                        (host.empty() ? "?" : host) + ", " + path + "); wait for it, or choose another --output" +
+                        (alive ? "" : " (remove the file if that run is gone)"));
+    std::error_code ec;
+    fs::remove(path, ec);
+  }
+  throw std::runtime_error("cannot claim " + path);
+}
+
+void RunLock::release() {
+  if (path_.empty()) return;
+  std::error_code ec;
+  fs::remove(path_, ec);
+  path_.clear();
 }
 
 }  // namespace turbid

@@ -24,6 +24,23 @@ std::string case_name(const std::string& case_path);
 // named folder exists and is not empty and overwrite is false.
 std::string prepare_run_dir(const RunOptions& opt);
 
+// The claim of one run on its folder: DIR/.turbid.lock, created exclusively, holding the process
+// id and host of the run. A second run into the same folder while the first is alive is refused
+// (ConfigError naming the first); a lock left by a run that died is taken over. Released (the
+// file removed) by release() or the destructor; rank 0 only.
+class RunLock {
+ public:
+  RunLock() = default;
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  ~RunLock() { release(); }
+  void claim(const std::string& dir);
+  void release();
+
+ private:
+  std::string path_;
+};
+
 // Writes text to path atomically (temporary file + rename).
 void write_file_atomic(const std::string& path, const std::string& text);
 

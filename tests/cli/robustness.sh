@@ -28,6 +28,19 @@ timeout 60 "$TURBID" run "$SRC/cases/paper_channel/case.toml" -q --output refuse
 [ $? = 2 ] && pass "an inflow of 1e12 m/s is refused (exit 2)" || fail "an inflow of 1e12 m/s ran"
 expect_in_stderr "key 'boundary.x_lo.patch[0].velocity'"
 [ ! -e refused ] && pass "nothing written" || { fail "a run folder was written"; rm -rf refused; }
+# Two runs into one folder (issue 29, item 8): the second is refused while the first runs; a lock
+# left by a run that died is taken over.
+timeout 120 "$TURBID" run "$CASE" -q --output busy --set time.end=1e4 --set output.plots=false >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 50); do [ -e busy/.turbid.lock ] && break; sleep 0.1; done
+timeout 60 "$TURBID" run "$CASE" -q --output busy --overwrite --set time.end=0.1 >"$WORK/out" 2>"$WORK/err"
+[ $? = 2 ] && pass "a second run into a folder in use is refused (exit 2)" || fail "a second run into busy/ ran"
+expect_in_stderr "is in use by another run (process "
+kill -TERM $first; wait $first 2>/dev/null
+[ ! -e busy/.turbid.lock ] && pass "the lock goes with its run" || fail "busy/.turbid.lock left after SIGTERM"
+echo "999999999 $(hostname)" > busy/.turbid.lock
+timeout 60 "$TURBID" run "$CASE" -q --output busy --overwrite --set time.end=0.1 --set output.plots=false >/dev/null 2>"$WORK/err" \
+  && pass "a stale lock is taken over" || { fail "a stale lock blocked the run"; cat "$WORK/err"; }
 # A process grid of more ranks than the run has (the old dem.px = 3 aborted inside MPI and left a
 # folder): refused on 1 and 2 ranks for a particle-only case, and `check` names the rank count it
 # needs, or refuses a grid.ranks that cannot hold the grid or the particles' halo.
