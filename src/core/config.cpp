@@ -61,6 +61,10 @@ void parse_scalars(TableReader& root, Config& c) {
     ScalarConfig sc;
     sc.name = s.text("name", "");
     if (sc.name.empty()) s.fail("name", "every [[scalars]] needs a non-empty name");
+    // The name becomes CSV column names, VTK array names and file names: letters, digits, _ and -.
+    if (sc.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+      s.fail("name", "\"" + sc.name + "\" has a character other than letters, digits, _ and - (the name heads "
+                     "timeseries.csv columns and ParaView arrays)");
     if (c.scalar_index(sc.name) >= 0) s.fail("name", "duplicate scalar name \"" + sc.name + "\"");
     sc.diameter = s.real("diameter", 0.0, Range::nonnegative());
     const bool grain = sc.diameter > 0.0;

@@ -21,6 +21,8 @@ check_refused "time.end of 1e30 s against a 0.25 s output interval" output.inter
 check_refused "time.end of 1e30 s against a 5 s snapshot interval" output.snapshot_interval -- --set time.end=1e30 \
   --set output.interval=1e23
 
+# A scalar name that would break the CSV header and the VTK XML (issue 29, item 9).
+check_refused "a scalar name with a comma and a quote" "scalars[0].name" -- --set 'scalars.0.name="a,b<"'
 # Runs that could never finish (issue 29, item 12): a fixed step of 1e-300 s, an inflow of 1e12 m/s.
 check_refused "time.dt = 1e-300 s" time.dt -- --set time.dt=1e-300
 timeout 60 "$TURBID" run "$SRC/cases/paper_channel/case.toml" -q --output refused \
