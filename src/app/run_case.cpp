@@ -552,6 +552,9 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
         log.warn("time.dt = %g s is above the stable limit %g s (cfl %g); the run may blow up\n", dt, limit, cfg.cfl);
     }
     if (sim.st.time + dt > cfg.t_end) dt = cfg.t_end - sim.st.time;
+    // A remainder of round-off (a fixed step summed 1e5 times) is no step: its pressure, the
+    // potential over a vanishing dt, would be noise.
+    if (fluid && cfg.t_end - sim.st.time < 1e-6 * dt_prev) break;
     const double particles_before = dem ? double(dem->particles().n_local) : 0.0;
     const long dem_steps_before = dem ? dem->steps() : 0;
     if (!fluid) {
@@ -633,7 +636,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     }
   }
   // Stopped by time.max_steps short of time.end: not "finished" (a restart can go on).
-  if (status == 0 && sim.st.time < cfg.t_end - eps_t) stop_reason = "stopped_max_steps";
+  if (status == 0 && sim.st.time < cfg.t_end - std::max(eps_t, fluid ? 1e-6 * dt_prev : 0.0)) stop_reason = "stopped_max_steps";
   const double wall_s = wall.seconds();
   const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;  // this rank's CPU time in the loop
   const long steps = sim.st.step - step0;
