@@ -8,6 +8,8 @@
 // agree to 1e-12 m, counts exactly. A ghost or image lost, or placed one period off, moves a
 // particle by >= 1e-8 m within a few steps of the contact it misses.
 #include <gtest/gtest.h>
+
+#include "support/flow_case.hpp"
 #include <mpi.h>
 
 #include <cmath>
@@ -72,14 +74,8 @@ struct Run {
 };
 
 Run make_run(const std::string& ranks, MPI_Comm comm, const std::string& side) {
-  toml::table doc = toml::parse(case_text(ranks, side));
-  const Config c = parse_config(doc);
-  const FlowParticles fp = read_flow_particles(doc, c);
-  Log log;
-  log.quiet = true;
   Run r;
-  r.sim = make_simulation(c, comm, log);
-  r.sim->particles = make_flow_particles(fp, r.sim->decomp, r.sim->grid);
+  r.sim = testing::make_coupled_sim(case_text(ranks, side), comm);  // coupling "none": no fluid forces
   r.dem = r.sim->particles->dem.get();
   return r;
 }

@@ -11,6 +11,7 @@
 
 #include "coupling/fluid_forces.hpp"
 #include "coupling/particles_setup.hpp"
+#include "support/flow_case.hpp"
 #include "support/mpi_fields.hpp"
 #include "support/particle_gather.hpp"
 
@@ -56,23 +57,12 @@ struct CoupledRun {
 };
 
 CoupledRun run(const std::string& ranks, MPI_Comm comm) {
-  toml::table doc = toml::parse(two_way_case(ranks));
   CoupledRun r;
-  r.cfg = parse_config(doc);
-  const FlowParticles fp = read_flow_particles(doc, r.cfg);
-  Log log;
-  log.quiet = true;
-  r.sim = make_simulation(r.cfg, comm, log);
+  r.sim = testing::make_coupled_sim(two_way_case(ranks), comm);
+  r.cfg = r.sim->cfg;
   Simulation& s = *r.sim;
-  s.particles = make_flow_particles(fp, s.decomp, s.grid);
-  couple_to_fluid(*s.particles, s.grid, s.decomp, s.st, r.cfg.density, r.cfg.nu * r.cfg.density);
   s.particles->dem->initialize();
-  for (int n = 0; n < 10; ++n) {
-    start_particle_source(*s.particles, s.grid, s.decomp, s.st.p);
-    s.particles->dem->advance(2e-3);
-    finish_particle_source(*s.particles, s.grid, s.decomp, r.cfg.density, 2e-3);
-    advance(s, 2e-3);
-  }
+  for (int n = 0; n < 10; ++n) testing::coupled_step(s, 2e-3);
   return r;
 }
 

@@ -72,15 +72,8 @@ struct Sphere {
 };
 
 Sphere release(const std::string& drag, double u0 = 0.0, double added_mass = 0.5) {
-  toml::table doc = toml::parse(settling_case(drag, u0, added_mass));
-  const Config c = parse_config(doc);
-  const FlowParticles fp = read_flow_particles(doc, c);
-  Log log;
-  log.quiet = true;
   Sphere s;
-  s.sim = make_simulation(c, MPI_COMM_SELF, log);
-  s.sim->particles = make_flow_particles(fp, s.sim->decomp, s.sim->grid);
-  couple_to_fluid(*s.sim->particles, s.sim->grid, s.sim->decomp, s.sim->st, kRho, kNu * kRho);
+  s.sim = testing::make_coupled_sim(settling_case(drag, u0, added_mass), MPI_COMM_SELF);
   s.dem = s.sim->particles->dem.get();
   s.dem->initialize();
   return s;
@@ -376,14 +369,7 @@ TEST(ParticleFluid, SubgridDispersionHasTheClosuresVariance) {
   text.replace(text.find("count = 1\n"), 10, "count = 1000\n");
   text.replace(text.find("stretching = \"tanh_bottom\""), 26, "stretching = \"uniform\"");  // one Delta
   text.replace(text.find("youngs_modulus = 5e6"), 20, "youngs_modulus = 5e5");  // a 3x longer DEM step
-  toml::table doc = toml::parse(text);
-  const Config c = parse_config(doc);
-  const FlowParticles fp = read_flow_particles(doc, c);
-  Log log;
-  log.quiet = true;
-  auto sim = make_simulation(c, MPI_COMM_SELF, log);
-  sim->particles = make_flow_particles(fp, sim->decomp, sim->grid);
-  couple_to_fluid(*sim->particles, sim->grid, sim->decomp, sim->st, kRho, kNu * kRho);
+  auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
   const double nu_t = 1e-5;
   std::fill(sim->st.nu_t.a.begin(), sim->st.nu_t.a.end(), nu_t);
   const Grid& g = sim->grid;
