@@ -23,6 +23,7 @@
 #include "core/timer.hpp"
 #include "coupling/particles_setup.hpp"
 #include "diagnostics/diagnostics.hpp"
+#include "diagnostics/particle_diagnostics.hpp"
 #include "diagnostics/sediment_diagnostics.hpp"
 #include "flow/outflow.hpp"
 #include "io/checkpoint.hpp"
@@ -274,6 +275,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   Simulation& sim = *sim_ptr;
   if (particle_case) {
     sim.particles = make_flow_particles(*particle_case, sim.decomp, sim.grid);
+    if (!cfg.particle_bins.empty()) sim.particles->dem->set_size_bins(cfg.particle_bins);
     couple_to_fluid(*sim.particles, sim.grid, sim.decomp, sim.st, cfg.density, cfg.nu * cfg.density);
     if (!restarted) {
       // The injections due at t = 0 and the first forces. An injection that does not fit is an
@@ -398,6 +400,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
                           "particle_max_overlap_ratio", "particles_injected", "particles_removed",
                           "particle_mass_removed"})
       cols.push_back(q);
+  const size_t n_bins = dem ? dem->injected_mass_by_bin().size() : 0;
+  for (size_t b = 0; b < n_bins; ++b)
+    for (const char* q : {"particle_suspended_", "particle_bed_", "particle_injected_", "particle_removed_"})
+      cols.push_back(q + particle_bin_name(cfg.particle_bins, b));
   const bool filtered = particle_case && particle_case->volume_filtered;
   if (filtered)
     for (const char* q : {"fluid_fraction", "superficial_velocity_x", "superficial_velocity_y", "superficial_velocity_z",
@@ -433,6 +439,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   for (double r : ref) c_edge += cfg.front_threshold * r;
   auto sample = [&](const std::string& tag) {
     if (fluid) write_sediment_sample(sim, dir, tag, c_edge);
+    if (fluid && n_bins > 0) write_particle_sample(sim, dir, tag, cfg.particle_bed_speed);
   };
 
   double front = cfg.front_origin;
@@ -460,6 +467,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
                              t.kinetic_energy, t.rotational_energy, t.potential_energy, double(t.contacts),
                              double(t.wall_contacts), t.max_overlap_ratio, double(t.injected), double(t.removed),
                              t.removed_mass});
+    }
+    if (n_bins > 0) {
+      const ParticleBinBudget pb = particle_bin_budget(*dem, cfg.particle_bed_speed);
+      for (size_t b = 0; b < n_bins; ++b) row.insert(row.end(), {pb.suspended[b], pb.bed[b], pb.injected[b], pb.removed[b]});
     }
     if (filtered) {  // volume means over the domain: eps, and eps u on the velocity nodes
       const FluidFraction& ff = sim.particles->fraction;
@@ -737,6 +748,19 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
        << ", \"bytes_per_particle_lists\": " << json_number(mem.lists, 6)
        << ", \"bytes_per_particle_history\": " << json_number(mem.history, 6) << "}";
     js.add_raw("particles", pj.str());
+    if (n_bins > 0) {  // the particle budget per size bin
+      const ParticleBinBudget pb = particle_bin_budget(*dem, cfg.particle_bed_speed);
+      std::ostringstream bj;
+      bj << "{";
+      for (size_t b = 0; b < n_bins; ++b)
+        bj << (b ? ", " : "") << json_string(particle_bin_name(cfg.particle_bins, b))
+           << ": {\"d_min\": " << json_number(cfg.particle_bins[b], 6) << ", \"d_max\": " << json_number(cfg.particle_bins[b + 1], 6)
+           << ", \"injected\": " << json_number(pb.injected[b], 12) << ", \"suspended\": " << json_number(pb.suspended[b], 12)
+           << ", \"bed\": " << json_number(pb.bed[b], 12) << ", \"removed\": " << json_number(pb.removed[b], 12) << "}";
+      bj << "}";
+      js.add_raw("particle_budget", bj.str());
+      js.add("particle_budget_relative_error", pb.relative_error());
+    }
     if (t.removed > 0)
       log.info("particles: %ld left the domain through open faces (%.4g kg), counted in summary.json\n", t.removed,
                t.removed_mass);

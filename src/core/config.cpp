@@ -326,6 +326,15 @@ Config parse_config(toml::table& doc) {
       for (size_t q = 1; q < c.sample_times.size(); ++q)
         if (!(c.sample_times[q - 1] < c.sample_times[q])) d.fail("sample_times", "times must increase strictly");
     }
+    // The particles' budget and deposit per size bin (edges of the real diameter).
+    if (d.has("particle_bins")) {
+      if (!root.has("particles")) d.fail("particle_bins", "needs a [particles] section");
+      c.particle_bins = d.reals("particle_bins", {}, 0, Range::positive());
+      if (c.particle_bins.size() < 2) d.fail("particle_bins", "needs at least two edges (one bin)");
+      for (size_t q = 1; q < c.particle_bins.size(); ++q)
+        if (!(c.particle_bins[q - 1] < c.particle_bins[q])) d.fail("particle_bins", "edges must increase strictly");
+    }
+    if (root.has("particles")) c.particle_bed_speed = d.real("particle_bed_speed", 1e-3, Range::positive());
     d.finish();
   }
   {

@@ -83,7 +83,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
     auto injectors = d.tables("injection");
     for (size_t k = 0; k < fp.dem.injectors.size(); ++k) {
       const InjectorSpec& j = fp.dem.injectors[k];
-      const double dp = std::cbrt(j.parcel) * max_diameter(j.size);
+      const double dp = Injector(j).max_simulated_diameter();
       if (dp > h) {
         char b[400];
         std::snprintf(b, sizeof b,
@@ -91,7 +91,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
                       "%.4g m; the two-way transfer spreads a particle over the 8 velocity nodes around its centre, "
                       "which needs diameters <= the cell size: use smaller particles or parcels, or a coarser grid",
                       dp, h);
-        injectors[k].fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max", b);
+        injectors[k].fail(j.parcel_diameter > 0 ? "parcel_diameter" : std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max", b);
       }
     }
   }

@@ -97,6 +97,28 @@ double deposit_inventory(const Simulation& sim, int s) {
   return global_sum(sim.decomp, m * sim.grid.dx * sim.grid.dz);
 }
 
+std::string bed_map_csv(const Grid& g, const std::string& head, const std::vector<std::string>& names,
+                        const std::vector<std::vector<double>>& maps, const std::string& total) {
+  std::ostringstream o;
+  o.precision(9);
+  o << head << "x,z";
+  for (const std::string& n : names) o << "," << n;
+  o << "," << total << "\n";
+  const std::size_t nx = std::size_t(g.nx);
+  for (int k = 0; k < g.nz; ++k)
+    for (std::size_t i = 0; i < nx; ++i) {
+      o << g.x_centre(int(i)) << "," << g.z_centre(k);
+      double tot = 0.0;
+      for (const std::vector<double>& m : maps) {
+        const double v = m[i + nx * std::size_t(k)];
+        o << "," << v;
+        tot += v;
+      }
+      o << "," << tot << "\n";
+    }
+  return o.str();
+}
+
 void write_sediment_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double c_edge) {
   const Grid& g = sim.grid;
   const Config& cfg = sim.cfg;
@@ -166,25 +188,14 @@ void write_sediment_sample(const Simulation& sim, const std::string& run_dir, co
     write_file_atomic(dir + "/profiles_" + tag + ".csv", o.str());
   }
   {
-    std::ostringstream o;
-    o.precision(9);
-    o << head << "x,z";
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> filled;
     for (std::size_t s = 0; s < ns; ++s)
-      if (!maps[s].empty()) o << ",deposit_" << cfg.scalars[s].name;
-    o << ",deposit_total\n";
-    for (int k = 0; k < g.nz; ++k)
-      for (std::size_t i = 0; i < nx; ++i) {
-        o << g.x_centre(int(i)) << "," << g.z_centre(k);
-        double tot = 0.0;
-        for (std::size_t s = 0; s < ns; ++s)
-          if (!maps[s].empty()) {
-            const double v = maps[s][i + nx * std::size_t(k)];
-            o << "," << v;
-            tot += v;
-          }
-        o << "," << tot << "\n";
+      if (!maps[s].empty()) {
+        names.push_back("deposit_" + cfg.scalars[s].name);
+        filled.push_back(std::move(maps[s]));
       }
-    write_file_atomic(dir + "/deposit_" + tag + ".csv", o.str());
+    write_file_atomic(dir + "/deposit_" + tag + ".csv", bed_map_csv(g, head, names, filled, "deposit_total"));
   }
   {
     std::ostringstream o;

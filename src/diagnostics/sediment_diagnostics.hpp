@@ -53,6 +53,11 @@ struct SedimentBudget {
   }
 };
 
+// A CSV of maps on the global (x, z) bed cells (index i + nx k): after the header line `head`,
+// columns x, z, one per map, and their sum.
+std::string bed_map_csv(const Grid& g, const std::string& head, const std::vector<std::string>& names,
+                        const std::vector<std::vector<double>>& maps, const std::string& total);
+
 // Writes RUN/samples/{channel,profiles,deposit,side}_<tag>.csv. Collective.
 void write_sediment_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double c_edge);
 

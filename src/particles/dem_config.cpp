@@ -132,6 +132,12 @@ void read_dem_models(TableReader& d, DemCase& c) {
     j.density = it->density;
     j.size = read_size(t);
     j.parcel = t.real("parcel", 1.0, Range::at_least(1.0));
+    j.parcel_diameter = t.real("parcel_diameter", 0.0, Range::nonnegative());
+    if (j.parcel_diameter > 0 && j.parcel != 1.0)
+      t.fail("parcel_diameter", "give parcel (real particles per parcel) or parcel_diameter (equal parcels), not both");
+    if (j.parcel_diameter > 0 && j.parcel_diameter < max_diameter(j.size))
+      t.fail("parcel_diameter", "must be at least the largest real diameter, " + std::to_string(max_diameter(j.size)) +
+                                    " m (a parcel stands for one or more real particles)");
     j.count = t.integer("count", 0, Range::nonnegative());
     j.number_rate = t.real("number_rate", 0.0, Range::nonnegative());
     j.mass_rate = t.real("mass_rate", 0.0, Range::nonnegative());
@@ -146,12 +152,14 @@ void read_dem_models(TableReader& d, DemCase& c) {
     j.seed = static_cast<uint64_t>(t.integer("seed", 12345 + in, Range::nonnegative()));
     t.finish();
     const double scale = std::cbrt(j.parcel);
+    const double sim_max = j.parcel_diameter > 0 ? j.parcel_diameter : scale * max_diameter(j.size);
+    const double sim_min = j.parcel_diameter > 0 ? j.parcel_diameter : scale * min_diameter(j.size);
     for (int k = 0; k < 3; ++k)
-      if (scale * max_diameter(j.size) > s.box_hi[k] - s.box_lo[k])
-        t.fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max",
+      if (sim_max > s.box_hi[k] - s.box_lo[k])
+        t.fail(j.parcel_diameter > 0 ? "parcel_diameter" : std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max",
                "the (simulated) particle is larger than the domain along " + std::string(1, "xyz"[k]));
-    d_max_all = std::max(d_max_all, scale * max_diameter(j.size));
-    d_min_all = std::min(d_min_all, scale * min_diameter(j.size));
+    d_max_all = std::max(d_max_all, sim_max);
+    d_min_all = std::min(d_min_all, sim_min);
     v_inj = std::max(v_inj, norm(j.velocity));
     c.injectors.push_back(j);
   }

@@ -18,7 +18,7 @@ namespace turbid {
 
 namespace {
 
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '3'};  // 3: with the fluid arrays
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '4'};  // 4: with the mass per size bin
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -33,6 +33,8 @@ void DemSystem::write_state(std::ostream& o) const {
   for (long v : {steps_, next_id_, injected_, removed_, unplaced_, rebuilds_}) w.put(std::int64_t(v));
   for (long v : removed_by_face_) w.put(std::int64_t(v));
   w.put(removed_mass_);
+  w.put_vec(injected_by_bin_);
+  w.put_vec(removed_by_bin_);
   w.put(std::uint64_t(injectors_.size()));
   for (const Injector& inj : injectors_) {
     const InjectorState s = inj.state();
@@ -92,6 +94,8 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
   removed_ = 0;
   removed_mass_ = 0;
   removed_by_face_.fill(0);
+  std::fill(injected_by_bin_.begin(), injected_by_bin_.end(), 0.0);
+  std::fill(removed_by_bin_.begin(), removed_by_bin_.end(), 0.0);
   bool forces_of_files = true;  // every file held the forces of its particles' last step
   for (size_t fi = 0; fi < files.size(); ++fi) {
     // On the rank count of the checkpoint a rank reads its own file only.
@@ -121,6 +125,15 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     }
     const double mass = in.get<double>();
     if (mine) removed_mass_ += mass;
+    for (std::vector<double>* ledger : {&injected_by_bin_, &removed_by_bin_}) {
+      std::vector<double> v;
+      in.read_into(v);
+      if (v.size() != ledger->size())
+        throw std::runtime_error(files[fi] + " holds " + std::to_string(v.size()) + " particle size bin(s); the case has " +
+                                 std::to_string(ledger->size()));
+      if (mine)
+        for (size_t b = 0; b < v.size(); ++b) (*ledger)[b] += v[b];
+    }
     const auto n_inj = in.get<std::uint64_t>();
     if (n_inj != injectors_.size())
       throw std::runtime_error(files[fi] + " holds " + std::to_string(n_inj) + " injector(s); the case has " +

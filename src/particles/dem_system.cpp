@@ -107,7 +107,8 @@ size_t DemSystem::insert(Injector& inj, const std::vector<Candidate>& cands) {
     const int64_t pid = next_id_++;
     if (!part_.owns(where[k])) continue;
     detach_lists();
-    p_.add(pid, cands[k].radius, density, where[k], cands[k].vel, t_, sp.material, static_cast<float>(sp.parcel));
+    const size_t i = p_.add(pid, cands[k].radius, density, where[k], cands[k].vel, t_, sp.material, cands[k].weight);
+    if (const int b = size_bin(i); b >= 0) injected_by_bin_[size_t(b)] += p_.mass(i);
   }
   forces_valid_ = false;
   rebuild_due_ = true;
@@ -186,6 +187,7 @@ void DemSystem::remove_escaped() {
       if (wall) ++through_wall;
       ++removed_by_face_[static_cast<size_t>(face < 0 ? 0 : face)];
       removed_mass_ += p_.mass(i);
+      if (const int b = size_bin(i); b >= 0) removed_by_bin_[size_t(b)] += p_.mass(i);
       continue;
     }
     if (kept != i) p_.copy(kept, i);
@@ -415,6 +417,37 @@ void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
   const long n = std::max(1L, static_cast<long>(std::ceil(dt_outer / s_.dt - 1e-9)));
   const double h = dt_outer / static_cast<double>(n);
   advance_steps(n, h, ext);
+}
+
+void DemSystem::set_size_bins(std::vector<double> edges) {
+  bin_edges_ = std::move(edges);
+  const size_t n = bin_edges_.size() > 1 ? bin_edges_.size() - 1 : 0;
+  injected_by_bin_.assign(n, 0.0);
+  removed_by_bin_.assign(n, 0.0);
+}
+
+int DemSystem::size_bin(size_t i) const {
+  if (bin_edges_.size() < 2) return -1;
+  const double d = p_.real_diameter(i);
+  if (d < bin_edges_.front() || d > bin_edges_.back()) return -1;
+  const auto it = std::upper_bound(bin_edges_.begin(), bin_edges_.end(), d);
+  return std::min(int(it - bin_edges_.begin()) - 1, int(bin_edges_.size()) - 2);
+}
+
+std::vector<uint8_t> DemSystem::in_contact() const {
+  std::vector<uint8_t> c(p_.n_local, 0);
+  for (size_t a = 0; a + 1 < pairs_.offset.size() && a < p_.n_local; ++a)
+    for (uint32_t e = pairs_.offset[a]; e < pairs_.offset[a + 1]; ++e)
+      if (pairs_.touching[e]) {
+        c[a] = 1;
+        if (pairs_.partner[e] < p_.n_local) c[pairs_.partner[e]] = 1;
+      }
+  for (size_t e = 0; e < wall_list_.size(); ++e) {
+    const uint32_t i = wall_list_.particle[e];
+    const PlaneWall& w = walls_[wall_list_.wall[e]];
+    if (i < p_.n_local && w.distance(p_.pos[i]) < p_.radius[i] && w.covers(p_.pos[i], 0.0)) c[i] = 1;
+  }
+  return c;
 }
 
 DemTotals DemSystem::totals() const {

@@ -145,6 +145,18 @@ class DemSystem {
   double time() const { return t_; }
   long steps() const { return steps_; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
+  // Size bins for the particle budget (edges of the real diameter, m, increasing; set before
+  // the first step): the real mass injected into and removed from the domain per bin, on this
+  // rank (particles outside the edges count in no bin). size_bin: the bin of local particle i, or
+  // -1.
+  void set_size_bins(std::vector<double> edges);
+  const std::vector<double>& size_bin_edges() const { return bin_edges_; }
+  int size_bin(size_t i) const;
+  const std::vector<double>& injected_mass_by_bin() const { return injected_by_bin_; }
+  const std::vector<double>& removed_mass_by_bin() const { return removed_by_bin_; }
+  // Which local particles touch a wall or another particle (overlap > 0 at the last force
+  // evaluation).
+  std::vector<uint8_t> in_contact() const;
   const ContactTable& contact_table() const { return table_; }
   double max_radius() const { return r_max_; }
 
@@ -177,6 +189,7 @@ class DemSystem {
   long steps_ = 0, next_id_ = 0, injected_ = 0, removed_ = 0, unplaced_ = 0, rebuilds_ = 0;
   std::array<long, 6> removed_by_face_{};
   double removed_mass_ = 0;
+  std::vector<double> bin_edges_, injected_by_bin_, removed_by_bin_;
   ContactRecords restart_records_;  // contact history read from a checkpoint, for the next build
   FluidHook fluid_hook_;
   ReactionHook reaction_hook_;

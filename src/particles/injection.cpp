@@ -9,7 +9,19 @@ namespace turbid {
 
 Injector::Injector(InjectorSpec s) : spec_(std::move(s)), rng_(spec_.seed), next_batch_(spec_.start) {}
 
-double Injector::simulated_radius(double d) const { return 0.5 * d * std::cbrt(spec_.parcel); }
+double Injector::simulated_radius(double d) const {
+  return spec_.parcel_diameter > 0 ? 0.5 * spec_.parcel_diameter : 0.5 * d * std::cbrt(spec_.parcel);
+}
+
+double Injector::weight(double d) const {
+  if (spec_.parcel_diameter > 0) {
+    const double q = spec_.parcel_diameter / d;
+    return q * q * q;
+  }
+  return spec_.parcel;
+}
+
+double Injector::max_simulated_diameter() const { return 2.0 * simulated_radius(max_diameter(spec_.size)); }
 
 Vec3 Injector::random_position(double r) {
   // Keep the sphere inside the region in every direction with a non-zero extent.
@@ -24,9 +36,13 @@ Vec3 Injector::random_position(double r) {
 
 std::vector<Candidate> Injector::due(double t_prev, double t) {
   std::vector<Candidate> out;
+  const double d_top = max_diameter(spec_.size);
   auto draw = [&] {
-    const double d = sample_diameter(spec_.size, rng_);
-    out.push_back({simulated_radius(d), spec_.velocity});
+    double d = sample_diameter(spec_.size, rng_);
+    // Equal parcels: the mass-weighted distribution, by rejection.
+    if (spec_.parcel_diameter > 0)
+      while (rng_.uniform() * d_top * d_top * d_top >= d * d * d) d = sample_diameter(spec_.size, rng_);
+    out.push_back({simulated_radius(d), spec_.velocity, static_cast<float>(weight(d))});
     return d;
   };
   if (spec_.count > 0) {
@@ -46,7 +62,7 @@ std::vector<Candidate> Injector::due(double t_prev, double t) {
     }
     while (spec_.mass_rate > 0 && owed_mass_ > 0) {
       const double d = draw();
-      owed_mass_ -= spec_.parcel * sphere_mass(0.5 * d, spec_.density);
+      owed_mass_ -= weight(d) * sphere_mass(0.5 * d, spec_.density);
     }
     next_batch_ += spec_.interval;
   }

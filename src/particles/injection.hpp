@@ -9,6 +9,12 @@
 // and is simulated as a coarse-grained sphere of the same density and diameter N^(1/3) d (same
 // solid volume and mass; Bierwisch et al. 2009, J. Mech. Phys. Solids 57:10). Its weight N is
 // stored per particle for the fluid coupling (drag and feedback of N real particles).
+// Equal parcels: with parcel_diameter = D > 0 every computational particle is a sphere of
+// diameter D standing for N = (D / d)^3 real particles of the drawn diameter d (so N differs from
+// parcel to parcel and every parcel has the same mass). The DEM then steps with one contact time
+// for all sizes, and the transfer kernel sees one particle size. For the real particles to follow
+// the size distribution by number (and so the mass per size to follow it too), the parcels' d are
+// drawn from the mass-weighted distribution d^3 f(d) (by rejection with (d / d_max)^3).
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -28,6 +34,7 @@ struct InjectorSpec {
   int material = 0;
   double density = 2650;    // of the material (filled by the config)
   double parcel = 1;        // real particles per computational particle
+  double parcel_diameter = 0;  // > 0: equal parcels of this diameter (N = (D / d)^3 each)
   long count = 0;           // > 0: insert this many once at `start`
   double number_rate = 0;   // particles per second (computational particles)
   double mass_rate = 0;     // kg/s (real mass)
@@ -47,6 +54,7 @@ struct InjectorState {
 struct Candidate {
   double radius;            // simulated radius (parcel-scaled)
   Vec3 vel;
+  float weight = 1.0f;      // real particles it stands for
 };
 
 class Injector {
@@ -58,6 +66,10 @@ class Injector {
   const InjectorSpec& spec() const { return spec_; }
   Vec3 random_position(double radius);
   double simulated_radius(double d) const;
+  // The real particles a parcel of real diameter d stands for.
+  double weight(double d) const;
+  // The largest simulated diameter the injector makes.
+  double max_simulated_diameter() const;
   bool must_fit_all() const { return spec_.count > 0; }
   InjectorState state() const { return {rng_.state(), done_once_, next_batch_, owed_number_, owed_mass_}; }
   void set_state(const InjectorState& s) {

@@ -9,6 +9,7 @@
 // 5 x 24, pos at the last neighbour build 24, injection time 8, material 4, parcel weight 4
 // = 192, plus the neighbour list (4 bytes an entry + 4 offset) and contact history (24 bytes
 // a neighbour entry).
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <vector>
@@ -36,6 +37,8 @@ struct ParticleStore {
   size_t add(int64_t pid, double r, double density, const Vec3& x, const Vec3& v, double t0,
              int32_t mat = 0, float w = 1.0f);
   double mass(size_t i) const { return 1.0 / inv_mass[i]; }
+  // The diameter of one of the real particles a parcel stands for (weight 1: its own).
+  double real_diameter(size_t i) const { return 2.0 * radius[i] / std::cbrt(static_cast<double>(weight[i])); }
   double inertia(size_t i) const { return 1.0 / inv_inertia[i]; }
   // Copies particle src into slot dst (all properties).
   void copy(size_t dst, size_t src);

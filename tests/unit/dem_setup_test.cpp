@@ -135,6 +135,106 @@ TEST(DemSetup, MassRateInjection) {
   EXPECT_NEAR(n * m1, 0.01 * 0.1 + 0.01 * 0.01, m1);  // batches at t = 0, 0.01, ..., 0.1: 11 of them
 }
 
+// Equal parcels (parcel_diameter): every parcel has diameter D and weight (D / d)^3, and the real
+// particles they stand for follow the size distribution by number: the weighted empirical CDF of
+// the real diameters of 20000 parcels matches the truncated Rosin-Rammler CDF within the 99.9 %
+// Kolmogorov-Smirnov band of the effective sample size (sum w)^2 / sum w^2 (the weights vary).
+// Without the mass weighting of the draws (parcels with d drawn by number) the weighted CDF is
+// 0.66 off. A mass rate delivers its mass within one parcel.
+TEST(DemSetup, EqualParcelsKeepTheNumberDistribution) {
+  InjectorSpec j;
+  j.hi = {0.1, 0.1, 0.1};
+  const RosinRammlerSize rr{80e-6, 2.0, 12e-6, 200e-6};
+  j.size = rr;
+  j.parcel_diameter = 1.5e-3;
+  j.density = 2650;
+  j.count = 20000;
+  Injector inj(j);
+  const std::vector<Candidate> c = inj.due(0, 0);
+  ASSERT_EQ(c.size(), 20000u);
+  std::vector<std::pair<double, double>> dw;  // real diameter, weight
+  double sw = 0, sw2 = 0;
+  for (const Candidate& k : c) {
+    EXPECT_DOUBLE_EQ(k.radius, 0.75e-3);
+    const double d = 1.5e-3 / std::cbrt(double(k.weight));
+    EXPECT_GE(d, 12e-6 * (1 - 1e-6));
+    EXPECT_LE(d, 200e-6 * (1 + 1e-6));
+    dw.push_back({d, k.weight});
+    sw += k.weight;
+    sw2 += double(k.weight) * k.weight;
+  }
+  std::sort(dw.begin(), dw.end());
+  const double f0 = rr.cdf(12e-6), f1 = rr.cdf(200e-6);
+  double ks = 0, cum = 0;
+  for (const auto& [d, w] : dw) {
+    const double f = (rr.cdf(d) - f0) / (f1 - f0);
+    ks = std::max({ks, std::fabs(f - cum / sw), std::fabs(f - (cum + w) / sw)});
+    cum += w;
+  }
+  const double n_eff = sw * sw / sw2;
+  EXPECT_LT(ks, 1.95 / std::sqrt(n_eff)) << "effective sample size " << n_eff;
+
+  InjectorSpec m = j;
+  m.count = 0;
+  m.mass_rate = 0.01;
+  m.interval = 0.01;
+  Injector rate(m);
+  size_t n = 0;
+  for (int k = 0; k <= 100; ++k) n += rate.due(0.001 * (k - 1), 0.001 * k).size();
+  const double parcel = sphere_mass(0.75e-3, 2650);
+  EXPECT_NEAR(n * parcel, 0.01 * 0.11, parcel);
+}
+
+// The particle budget per size bin: a stream of equal parcels (two bins) through a box with an
+// open floor: the mass injected per bin is what stays plus what left, to round-off, and what
+// left is counted in the bin of the real diameter; particles resting on a wall are in contact,
+// falling ones are not.
+TEST(DemSetup, SizeBinLedgerAndContacts) {
+  DemSettings s;
+  s.box_hi = {0.02, 0.04, 0.02};
+  s.face_is_wall = {true, true, false, true, true, true};  // open floor
+  s.gravity = {0, -9.81, 0};
+  s.dt = 2e-5;
+  DemSystem dem(MPI_COMM_SELF, s);
+  dem.set_size_bins({10e-6, 100e-6, 200e-6});
+  InjectorSpec j;
+  j.lo = {0.002, 0.03, 0.002};
+  j.hi = {0.018, 0.038, 0.018};
+  j.size = UniformSize{20e-6, 200e-6};
+  j.parcel_diameter = 1e-3;
+  j.density = 2650;
+  j.number_rate = 2000;
+  j.interval = 0.005;
+  j.stop = 0.05;
+  dem.add_injector(j);
+  dem.initialize();
+  for (int k = 0; k < 5000; ++k) dem.step(s.dt);
+  const auto& in = dem.injected_mass_by_bin();
+  const auto& out = dem.removed_mass_by_bin();
+  ASSERT_EQ(in.size(), 2u);
+  std::vector<double> kept(2, 0.0);
+  const ParticleStore& p = dem.particles();
+  for (size_t i = 0; i < p.n_local; ++i) kept[size_t(dem.size_bin(i))] += p.mass(i);
+  for (size_t b = 0; b < 2; ++b) {
+    EXPECT_GT(in[b], 0.0);
+    EXPECT_GT(out[b], 0.0) << "bin " << b << ": nothing fell through the open floor";
+    EXPECT_NEAR(in[b], kept[b] + out[b], 1e-14 * in[b]);
+  }
+  EXPECT_NEAR(in[0] + in[1] + 0.0, dem.totals().mass + dem.totals().removed_mass, 1e-13 * (in[0] + in[1]));
+  // Contacts: a sphere on a closed floor touches it; one in mid-air does not.
+  DemSettings c;
+  c.box_hi = {0.02, 0.04, 0.02};
+  DemSystem two(MPI_COMM_SELF, c);
+  two.add_particle(0.5e-3, 0, {0.01, 0.5e-3 * (1 - 1e-3), 0.01}, {0, 0, 0});
+  two.add_particle(0.5e-3, 0, {0.01, 0.02, 0.01}, {0, 0, 0});
+  two.initialize();
+  const std::vector<uint8_t> touching = two.in_contact();
+  ASSERT_EQ(touching.size(), 2u);
+  const size_t low = two.particles().pos[0].y < two.particles().pos[1].y ? 0 : 1;
+  EXPECT_EQ(touching[low], 1);
+  EXPECT_EQ(touching[1 - low], 0);
+}
+
 // The Verlet list holds exactly the pairs closer than R_a + R_b + skin (brute force).
 TEST(DemSetup, PairListMatchesBruteForce) {
   ParticleStore p;
