@@ -1,12 +1,24 @@
 #include "particles/contact_forces.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "particles/contact/pair_force.hpp"
 
 namespace turbid {
 
 namespace {
+
+// Rolling resistance (constant directional torque, e.g. Ai et al. 2011, Powder Technol. 206:269):
+// a torque of magnitude mu_r R* |F_n| against the relative spin w_rel, capped at the torque that
+// stops w_rel within the step, I* |w_rel| / dt with 1/I* = 1/I_a + 1/I_b (a wall: I_b infinite),
+// so that it brakes a rolling sphere to rest instead of reversing its spin every step.
+inline Vec3 rolling_torque(double mu_r, double r_star, double fn, const Vec3& w_rel, double inv_i, double dt) {
+  const double w = norm(w_rel);
+  if (mu_r <= 0 || w <= 0) return {};
+  const double m = std::min(mu_r * r_star * std::fabs(fn), w / (inv_i * dt));
+  return (-m / w) * w_rel;
+}
 
 template <class N, class T>
 ContactStats force_loop(const N& nlaw, const T& tlaw, ParticleStore& p, PairList& pairs, WallList& wl,
@@ -51,6 +63,12 @@ ContactStats force_loop(const N& nlaw, const T& tlaw, ParticleStore& p, PairList
       const Vec3 nxft = cross(s.n, ft);
       ta += ra * nxft;
       p.torque[b] += rb * nxft;
+      if (c.rolling > 0) {
+        const Vec3 mr = rolling_torque(c.rolling, s.r_star, dot(f - ft, s.n), wa - p.omega[b],
+                                       p.inv_inertia[a] + p.inv_inertia[b], dt);
+        ta += mr;
+        p.torque[b] -= mr;
+      }
       if (b < nl || p.id[a] < p.id[b]) {  // a ghost pair is counted by one of its two ranks
         ++st.particle_contacts;
         st.max_overlap_ratio = std::max(st.max_overlap_ratio, s.delta / std::min(ra, rb));
@@ -81,9 +99,11 @@ ContactStats force_loop(const N& nlaw, const T& tlaw, ParticleStore& p, PairList
     s.v_rel = p.vel[i] + cross(r * p.omega[i], s.n);
     s.dt = dt;
     Vec3 ft;
-    const Vec3 f = pair_force(nlaw, tlaw, table.wall(p.material[i]), s, wl.history[e], ft);
+    const PairCoeffs& cw = table.wall(p.material[i]);
+    const Vec3 f = pair_force(nlaw, tlaw, cw, s, wl.history[e], ft);
     p.force[i] += f;
     p.torque[i] += r * cross(s.n, ft);
+    if (cw.rolling > 0) p.torque[i] += rolling_torque(cw.rolling, r, dot(f - ft, s.n), p.omega[i], p.inv_inertia[i], dt);
     ++st.wall_contacts;
     st.max_overlap_ratio = std::max(st.max_overlap_ratio, s.delta / r);
   }

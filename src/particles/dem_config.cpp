@@ -84,6 +84,8 @@ void read_dem_models(TableReader& d, DemCase& c) {
     s.particle_props.friction = t.real("friction", 0.5, Range::nonnegative());
     s.wall_props.restitution = t.real("wall_restitution", s.particle_props.restitution, {0.0, 1.0, true, false});
     s.wall_props.friction = t.real("wall_friction", s.particle_props.friction, Range::nonnegative());
+    s.particle_props.rolling = t.real("rolling_friction", 0.0, Range::closed(0.0, 1.0));
+    s.wall_props.rolling = t.real("wall_rolling_friction", s.particle_props.rolling, Range::closed(0.0, 1.0));
     t.finish();
     if (nl == "hertz") s.model.normal = HertzNormal{};
     else s.model.normal = LinearNormal{k_n};

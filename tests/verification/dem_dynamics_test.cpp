@@ -141,6 +141,39 @@ TEST(DemDynamics, LinearSpringDashpotRestitution) {
   }
 }
 
+// Rolling resistance: a sphere rolling on the floor (no slip) under a resistance torque
+// mu_r R |F_n| decelerates at (5/7) mu_r g, so from v0 it stops after 7 v0^2 / (10 mu_r g) and
+// then stays at rest (the cap keeps the torque from reversing its spin). mu_r = 0.1, v0 = 5 cm/s:
+// 1.784 mm (achieved +1.2e-4; tolerance 1e-3). Without rolling resistance it rolls on at v0.
+TEST(DemDynamics, RollingResistanceStopsARollingSphere) {
+  for (double mu_r : {0.1, 0.0}) {
+    DemSettings s;
+    s.box_hi = {0.1, 0.01, 0.01};
+    s.materials.front().density = 2500;
+    s.wall_material = s.materials.front();
+    s.wall_props.rolling = mu_r;
+    s.dt = 1e-5;
+    DemSystem dem(MPI_COMM_SELF, s);
+    const double r = 1e-3, v0 = 0.05;
+    dem.add_particle(r, 0, {0.01, r, 0.005}, {0, 0, 0});
+    dem.initialize();
+    dem.advance_steps(20000, s.dt);  // settle on the floor: 0.2 s
+    ParticleStore& p = dem.particles();
+    const double x0 = p.pos[0].x;
+    p.vel[0] = {v0, 0, 0};
+    p.omega[0] = {0, 0, -v0 / r};
+    dem.advance_steps(30000, s.dt);  // 0.3 s: it stops within 0.073 s
+    const double expected = 7 * v0 * v0 / (10 * 0.1 * 9.81);
+    if (mu_r > 0) {
+      EXPECT_NEAR((p.pos[0].x - x0) / expected, 1.0, 1e-3);
+      EXPECT_LT(norm(p.vel[0]), 1e-6);
+      EXPECT_LT(norm(p.omega[0]) * r, 1e-6);
+    } else {
+      EXPECT_NEAR(p.vel[0].x, v0, 1e-6);
+    }
+  }
+}
+
 // A wall patch is a bounded plate: a sphere dropped from 1 cm on it rebounds to e^2 of the
 // height (e = 0.5; 2 % on e: gravity acts during the 1e-4 s contact), a sphere dropped beside
 // it falls past (reaches y < 0).

@@ -84,6 +84,7 @@ PairCoeffs make_pair_coeffs(const ContactModel& m, const Material& a, const Mate
   c.e_star = effective_modulus(a, b);
   c.g_star = effective_shear_modulus(a, b);
   c.friction = p.friction;
+  c.rolling = p.rolling;
   const bool hertz = std::holds_alternative<HertzNormal>(m.normal);
   c.damp_n = std::visit(DampingFactor{hertz, p.restitution}, m.damping);
   c.damp_t = c.damp_n;

@@ -85,6 +85,7 @@ struct PairCoeffs {
   double k_n = 0;        // linear normal stiffness
   double k_t = 0;        // linear tangential stiffness
   double sqrt_mindlin_ratio = 0;  // sqrt(S_t / S_n) = sqrt(4 G* / E*) for Hertz-Mindlin
+  double rolling = 0;    // rolling-resistance coefficient mu_r (0: none)
 };
 
 struct ContactModel {
@@ -97,6 +98,7 @@ struct ContactModel {
 struct InteractionProps {
   double restitution = 0.5;
   double friction = 0.5;
+  double rolling = 0.0;  // rolling resistance mu_r: a torque mu_r R* |F_n| against the relative spin
 };
 
 // Builds the constants of a pair from the model and the two materials.
