@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "coupling/sgs_dispersion.hpp"
 #include "sediment/settling.hpp"
 
 namespace turbid {
@@ -150,36 +151,9 @@ void deposit_reaction(const FluidAtParticles& f, const ParticleStore& p, const s
   }
 }
 
-namespace {
-// splitmix64: a well-mixed 64-bit hash of a counter.
-uint64_t mix(uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double unit(uint64_t h) { return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
-}  // namespace
-
-Vec3 sgs_velocity(const FluidAtParticles& f, const Vec3& x, int64_t id, long step) {
-  constexpr double ck = 0.094;  // Yoshizawa (1986)
-  const Grid& g = *f.grid;
-  const double nu_t = std::max(0.0, interpolate_centres(f, *f.nu_t, x));
-  if (nu_t <= 0) return {};
-  const int j = std::clamp(static_cast<int>(std::upper_bound(g.yf.begin(), g.yf.end(), x.y) - g.yf.begin()) - 1, 0,
-                           g.ny - 1);
-  const double delta = std::cbrt(g.dx * g.dyf[j] * (g.nz > 1 ? g.dz : g.dx));
-  const double k = (nu_t / (ck * delta)) * (nu_t / (ck * delta));
-  const double sigma = std::sqrt(2.0 * k / 3.0);
-  const uint64_t seed = mix(static_cast<uint64_t>(id) * 0x2545f4914f6cdd1dULL ^ mix(static_cast<uint64_t>(step)));
-  double xi[4];
-  for (int q = 0; q < 2; ++q) {  // two Box-Muller pairs
-    const double a = unit(mix(seed + 2 * q)), b = unit(mix(seed + 2 * q + 1));
-    const double r = std::sqrt(-2.0 * std::log(a));
-    xi[2 * q] = r * std::cos(2 * std::numbers::pi * b);
-    xi[2 * q + 1] = r * std::sin(2 * std::numbers::pi * b);
-  }
-  return {sigma * xi[0], sigma * xi[1], g.nz > 1 ? sigma * xi[2] : 0.0};
+Vec3 sgs_velocity(const FluidAtParticles& f, const ParticleStore& p, size_t i) {
+  if (f.sgs_langevin) return p.sgs_velocity[i];
+  return f.nu_t ? white_sgs_velocity(f, p.pos[i], p.id[i], *f.step) : Vec3{};
 }
 
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r) {
@@ -191,7 +165,7 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     // The particle's place among the nodes, found once for every field read at it.
     const NodeBrackets b = brackets_at(*f.grid, *f.decomp, p.pos[i]);
     Vec3 uf = velocity_from(f, b);
-    if (f.nu_t) uf += sgs_velocity(f, p.pos[i], p.id[i], *f.step);
+    if (f.nu_t) uf += sgs_velocity(f, p, i);
     const double re = norm(uf - p.vel[i]) * d / nu;
     const double eps = f.volume_fraction ? 1.0 - trilinear(*f.volume_fraction, b.xc, b.yc, b.zc) : 1.0;
     const double factor = std::visit([re, eps](const auto& law) { return law.factor(re, eps); }, f.drag);

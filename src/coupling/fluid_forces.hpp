@@ -19,7 +19,8 @@
 // an unresolved part u' = sqrt(2 k / 3) xi, xi a standard normal vector drawn afresh each fluid
 // step, k = (nu_t / (C_k Delta))^2 the SGS kinetic energy of the eddy-viscosity closure
 // nu_t = C_k Delta sqrt(k) (Yoshizawa 1986, C_k = 0.094), Delta = (dx dy dz)^(1/3) at the
-// particle. xi is a hash of the particle's id and the step: the same on any rank layout.
+// particle. xi is a hash of the particle's id and the step: the same on any rank layout. The
+// models ("white" above, "langevin" with a Lagrangian time scale): coupling/sgs_dispersion.hpp.
 #include <functional>
 #include <variant>
 
@@ -78,6 +79,7 @@ struct FluidAtParticles {
   // the fluid step's number, which picks each particle's random sub-grid velocity.
   const Field* nu_t = nullptr;
   const long* step = nullptr;
+  bool sgs_langevin = false;  // the particles carry their sub-grid velocity (ParticleStore::sgs_velocity)
   // The particles' volume fraction at the cell centres, ghosts valid (null: eps = 1 everywhere);
   // the dense-bed drag reads the fluid fraction 1 - eps_p at each particle from it.
   const Field* volume_fraction = nullptr;
@@ -98,8 +100,8 @@ Vec3 fluid_velocity_at(const FluidAtParticles& f, const Vec3& x);
 // A cell-centred field (ghosts valid) at x, by the same trilinear interpolation.
 double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3& x);
 
-// The unresolved (sub-grid) velocity at particle id (sgs_dispersion), for fluid step `step`.
-Vec3 sgs_velocity(const FluidAtParticles& f, const Vec3& x, int64_t id, long step);
+// The unresolved (sub-grid) velocity at local particle i of p (sgs_dispersion), zero without.
+Vec3 sgs_velocity(const FluidAtParticles& f, const ParticleStore& p, size_t i);
 
 // Fills r (sized n_local) for the local particles of p.
 void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r);

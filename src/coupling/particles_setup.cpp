@@ -9,6 +9,7 @@
 
 #include "core/config_reader.hpp"
 #include "coupling/fluid_forces.hpp"
+#include "coupling/sgs_dispersion.hpp"
 #include "flow/operators.hpp"
 
 namespace turbid {
@@ -34,7 +35,17 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   s.particle_contacts = fp.coupling == "none" || fp.coupling == "four_way";
   fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
-  fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
+  if (const toml::node* n = d.raw().get("sgs_dispersion"); n && n->is_boolean())
+    d.fail("sgs_dispersion", std::string("is ") + (n->value_or(false) ? "true" : "false") +
+                                 ", and takes \"none\", \"white\" (a new draw each fluid step: what true was) or "
+                                 "\"langevin\" (a draw with memory, the Lagrangian time scale)");
+  fp.sgs_dispersion = d.choice("sgs_dispersion", "none", {"none", "white", "langevin"});
+  if (fp.sgs_dispersion != "none" && fp.coupling == "none")
+    d.fail("sgs_dispersion", "is \"" + fp.sgs_dispersion +
+                                 "\", but coupling = \"none\": the sub-grid velocity acts through the drag (couple the "
+                                 "particles, or \"none\")");
+  fp.sgs_time_scale = d.real("sgs_time_scale", 0.635, Range{0.0, 10.0, true, false});
+  fp.sgs_crossing = d.real("sgs_crossing", 1.0, Range::closed(0.0, 10.0));
   fp.volume_filtered = d.boolean("volume_filtered", false);
   if (fp.volume_filtered && fp.coupling != "two_way" && fp.coupling != "four_way")
     d.fail("volume_filtered", "needs coupling = \"two_way\" or \"four_way\" (the water must feel the particles), not \"" +
@@ -155,9 +166,10 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.u = &st.u;
   f.v = &st.v;
   f.w = &st.w;
-  if (ps.setup.sgs_dispersion) {
+  if (ps.setup.sgs_dispersion != "none") {
     f.nu_t = &st.nu_t;
     f.step = &st.step;
+    f.sgs_langevin = ps.setup.sgs_dispersion == "langevin";
   }
   f.rho = rho;
   f.mu = mu;
@@ -191,6 +203,7 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
     };
   }
   ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
+  ps.fluid = f;
 }
 
 namespace {
@@ -234,6 +247,8 @@ void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, c
 }
 
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt) {
+  if (ps.setup.sgs_dispersion == "langevin")
+    advance_langevin(ps.fluid, {ps.setup.sgs_time_scale, ps.setup.sgs_crossing}, ps.dem->particles(), dt);
   if (!ps.two_way) return;
   for (Field* s : {&ps.su, &ps.sv, &ps.sw}) reverse_halo_sum(d, *s);
   if (ps.setup.volume_filtered) {

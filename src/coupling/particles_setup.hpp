@@ -24,6 +24,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "coupling/fluid_forces.hpp"
 #include "flow/projection.hpp"
 #include "flow/state.hpp"
 #include "parallel/decomp.hpp"
@@ -42,7 +43,10 @@ struct FlowParticles {
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
-  bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles
+  // The LES's unresolved velocity on the particles (coupling/sgs_dispersion.hpp): "none",
+  // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.
+  std::string sgs_dispersion = "none";
+  double sgs_time_scale = 0.635, sgs_crossing = 1.0;
   // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
   // continuity and its exchange term, and the particles feel the water's pressure gradient.
   bool volume_filtered = false;
@@ -85,6 +89,9 @@ struct ParticleSystem {
   Field grad_p[3];
   long floored_cells = 0;
   Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
+  // The water as the particles see it (couple_to_fluid), for the Langevin dispersion's update at
+  // the end of each fluid step's DEM advance (finish_particle_source).
+  FluidAtParticles fluid;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -102,7 +109,8 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
 // With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
 // pressure p of the last step, with the body force) for the pressure-gradient force.
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
-// After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
+// After it: advances the particles' Langevin sub-grid velocity over the step (sgs_dispersion =
+// "langevin"); hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
 // turns momentum into acceleration: / (rho * node volume * dt), and with the volume-filtered
 // equations / (rho * fluid fraction * node volume * dt), the fluid fraction at the end of the
 // step, which it forms with its rate of change for the projection.

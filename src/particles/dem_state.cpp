@@ -1,6 +1,7 @@
 // The DEM's checkpoint: one binary stream per rank (DemSystem::write_state, read_state).
 //   counters and injectors (the same on every rank, except the removal counters)
-//   the particle store, locals then ghosts, every array (ParticleStore::for_each_array)
+//   the particle store, locals then ghosts, every array (ParticleStore::for_each_array, the
+//   sub-grid velocity of the Langevin dispersion included)
 //   pair list, wall list, ghost plan, list and force flags, contact statistics
 //   the open contacts of the locals as records (owner id, partner id, xi), for a restart on
 //   another rank count, which keeps only the locals a rank owns and builds new lists
@@ -10,6 +11,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 
 #include "core/binary_io.hpp"
 #include "particles/dem_system.hpp"
@@ -18,7 +20,8 @@ namespace turbid {
 
 namespace {
 
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '3'};  // 3: with the fluid arrays
+// 3: with the fluid arrays; 4: with the particles' sub-grid velocity
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '4'};
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -100,6 +103,9 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     if (!in.f) throw std::runtime_error("no particle checkpoint file " + files[fi]);
     char magic[8];
     in.f.read(magic, sizeof magic);
+    if (in.f && std::equal(magic, magic + 7, kDemMagic) && magic[7] != kDemMagic[7])
+      throw std::runtime_error(files[fi] + " is a particle checkpoint of format " + std::string(1, magic[7]) +
+                               "; this turbid reads format " + std::string(1, kDemMagic[7]));
     if (!in.f || !std::equal(magic, magic + 8, kDemMagic))
       throw std::runtime_error(files[fi] + " is not a turbid particle checkpoint");
     const int written_by = in.get<std::int32_t>();

@@ -68,7 +68,7 @@ DemPartition make_partition(MPI_Comm comm, const Vec3& lo, const Vec3& hi, std::
 
 namespace {
 // Message layouts: a ghost is 15 doubles (id, radius, 1/m, 1/I, material, weight, x, v, w), a
-// migrating particle adds its injection time; a contact record is tag + 5.
+// migrating particle adds its injection time and sub-grid velocity; a contact record is tag + 5.
 constexpr size_t kGhostDoubles = 15, kRecordDoubles = 5;
 
 double bits(int64_t v) { double d; std::memcpy(&d, &v, sizeof d); return d; }
@@ -83,7 +83,10 @@ void pack_particle(const ParticleStore& p, size_t i, std::vector<double>& b, boo
   put(b, p.pos[i] + shift);
   put(b, p.vel[i]);
   put(b, p.omega[i]);
-  if (full) b.push_back(p.t_inject[i]);
+  if (full) {
+    b.push_back(p.t_inject[i]);
+    put(b, p.sgs_velocity[i]);
+  }
 }
 // Appends one particle from s (advances s).
 void unpack_particle(ParticleStore& p, const double*& s, bool full) {
@@ -103,6 +106,7 @@ void unpack_particle(ParticleStore& p, const double*& s, bool full) {
   p.force[i] = {};
   p.torque[i] = {};
   p.t_inject[i] = full ? *s++ : 0.0;
+  p.sgs_velocity[i] = full ? get3(s) : Vec3{};
 }
 
 std::vector<double> alltoallv(MPI_Comm comm, int size, const std::vector<std::vector<double>>& out) {

@@ -27,6 +27,7 @@ size_t ParticleStore::add(int64_t pid, double r, double density, const Vec3& x, 
   t_inject[i] = t0;
   material[i] = mat;
   weight[i] = w;
+  sgs_velocity[i] = {};
   if (n_local == i) n_local = i + 1;
   return i;
 }

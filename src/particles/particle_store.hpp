@@ -6,8 +6,8 @@
 // divisions out of the integrator.
 //
 // Bytes per particle: id 8, radius 8, inv_mass 8, inv_inertia 8, pos/vel/omega/force/torque
-// 5 x 24, pos at the last neighbour build 24, injection time 8, material 4, parcel weight 4
-// = 192, plus the neighbour list (4 bytes an entry + 4 offset) and contact history (24 bytes
+// 5 x 24, pos at the last neighbour build 24, injection time 8, material 4, parcel weight 4,
+// sub-grid velocity 24 = 216, plus the neighbour list (4 bytes an entry + 4 offset) and contact history (24 bytes
 // a neighbour entry).
 #include <cstdint>
 #include <numbers>
@@ -28,6 +28,9 @@ struct ParticleStore {
   std::vector<double> t_inject;    // time of injection (age = t - t_inject)
   std::vector<int32_t> material;
   std::vector<float> weight;       // real particles per computational parcel (1 = no parcel)
+  // The unresolved water velocity the particle sees (particles.sgs_dispersion = "langevin",
+  // coupling/sgs_dispersion.hpp): per-particle state of its Langevin model, zero otherwise.
+  std::vector<Vec3> sgs_velocity;
   size_t n_local = 0;
 
   size_t n_total() const { return id.size(); }
@@ -63,6 +66,7 @@ struct ParticleStore {
   static void each_array(F&& f, Store&... s) {
     f(s.id...), f(s.radius...), f(s.inv_mass...), f(s.inv_inertia...), f(s.pos...), f(s.vel...), f(s.omega...);
     f(s.force...), f(s.torque...), f(s.pos_at_build...), f(s.t_inject...), f(s.material...), f(s.weight...);
+    f(s.sgs_velocity...);
   }
 };
 

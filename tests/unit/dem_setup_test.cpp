@@ -81,8 +81,7 @@ TEST(DemSetup, InjectionIsReproducibleAndOverlapFree) {
 }
 
 // The particle arrays: permute_local and copy move every property of a particle together, and
-// bytes_per_particle gives the layout of particle_store.hpp (192 B; it said 200 until 2026-12-18,
-// counting one double twice).
+// bytes_per_particle gives the layout of particle_store.hpp (216 B).
 TEST(DemSetup, ParticleStoreMovesWholeParticles) {
   ParticleStore p;
   auto fill = [&p](size_t i) {
@@ -90,6 +89,7 @@ TEST(DemSetup, ParticleStoreMovesWholeParticles) {
     p.force[i] = {1.0 * i, 3, 4};
     p.torque[i] = {2.0 * i, 5, 6};
     p.vel[i] = {3.0 * i, 7, 8};
+    p.sgs_velocity[i] = {4.0 * i, 9, 10};
   };
   for (int k = 0; k < 4; ++k) {
     const size_t i = p.add(100 + k, 1e-3 * (k + 1), 2500, {0.01 * k, 0, 0}, {}, 0.5 * k, k, 1.0f + k);
@@ -109,6 +109,7 @@ TEST(DemSetup, ParticleStoreMovesWholeParticles) {
     EXPECT_DOUBLE_EQ(p.t_inject[i], 0.5 * k);
     EXPECT_EQ(p.material[i], k);
     EXPECT_FLOAT_EQ(p.weight[i], 1.0f + k);
+    EXPECT_DOUBLE_EQ(p.sgs_velocity[i].x, 4.0 * k);
   };
   p.permute_local({2, 0, 3, 1});
   same_as(0, 2), same_as(1, 0), same_as(2, 3), same_as(3, 1);
@@ -116,7 +117,7 @@ TEST(DemSetup, ParticleStoreMovesWholeParticles) {
   p.copy(4, 0);
   same_as(4, 2);
   EXPECT_EQ(p.n_total(), 5u);
-  EXPECT_EQ(p.bytes_per_particle(), 192u);
+  EXPECT_EQ(p.bytes_per_particle(), 216u);
 }
 
 // Mass-rate injection: 0.01 kg/s for 0.1 s of grains with density 2500 injects 1e-3 kg, within

@@ -363,7 +363,7 @@ namespace {
 // and the draws of two steps uncorrelated (|r| < 0.13, 4 standard errors).
 TEST(ParticleFluid, SubgridDispersionHasTheClosuresVariance) {
   std::string text = settling_case("stokes", 0.0);
-  text.replace(text.find("coupling = \"one_way\""), 20, "coupling = \"one_way\"\nsgs_dispersion = true");
+  text.replace(text.find("coupling = \"one_way\""), 20, "coupling = \"one_way\"\nsgs_dispersion = \"white\"");
   text.replace(text.find("max = [0.002001, 0.015001, 0.002001]"), 36, "max = [0.004, 0.019, 0.004]\nmin = [0.0, 0.005, 0.0]");
   text.replace(text.find("min = [0.002, 0.015, 0.002]"), 27, "");
   text.replace(text.find("count = 1\n"), 10, "count = 1000\n");
