@@ -9,6 +9,7 @@
 
 #include "core/config_reader.hpp"
 #include "coupling/fluid_forces.hpp"
+#include "coupling/kernel_filter.hpp"
 #include "coupling/sgs_dispersion.hpp"
 #include "flow/operators.hpp"
 
@@ -46,6 +47,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
                                  "particles, or \"none\")");
   fp.sgs_time_scale = d.real("sgs_time_scale", 0.635, Range{0.0, 10.0, true, false});
   fp.sgs_crossing = d.real("sgs_crossing", 1.0, Range::closed(0.0, 10.0));
+  const double extent = std::min({c.lx, c.ly, c.nz > 1 ? c.lz : c.lx});
+  fp.kernel_width = d.real("kernel_width", 0.0, Range::closed(0.0, extent));
   fp.volume_filtered = d.boolean("volume_filtered", false);
   if (fp.volume_filtered && fp.coupling != "two_way" && fp.coupling != "four_way")
     d.fail("volume_filtered", "needs coupling = \"two_way\" or \"four_way\" (the water must feel the particles), not \"" +
@@ -89,19 +92,28 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
     // centre: a particle larger than a cell would load a few nodes with more than they hold.
     const std::vector<double> yf =
         c.stretching == "faces" ? c.y_faces : stretched_faces(c.stretching, c.ny, c.ly, c.stretch_beta);
+    // A wider kernel (kernel_width) spreads it further: diameters up to the kernel's width.
     double h = std::min(c.lx / c.nx, c.nz > 1 ? c.lz / c.nz : c.lx / c.nx);
     for (int j = 0; j < c.ny; ++j) h = std::min(h, yf[size_t(j + 1)] - yf[size_t(j)]);
     auto injectors = d.tables("injection");
     for (size_t k = 0; k < fp.dem.injectors.size(); ++k) {
       const InjectorSpec& j = fp.dem.injectors[k];
       const double dp = std::cbrt(j.parcel) * max_diameter(j.size);
-      if (dp > h) {
-        char b[400];
-        std::snprintf(b, sizeof b,
-                      "a particle of %.4g m (simulated diameter, parcel included) is larger than the smallest cell, "
-                      "%.4g m; the two-way transfer spreads a particle over the 8 velocity nodes around its centre, "
-                      "which needs diameters <= the cell size: use smaller particles or parcels, or a coarser grid",
-                      dp, h);
+      if (dp > std::max(h, fp.kernel_width)) {
+        char b[500];
+        if (fp.kernel_width > h)
+          std::snprintf(b, sizeof b,
+                        "a particle of %.4g m (simulated diameter, parcel included) is wider than the transfer "
+                        "kernel, particles.kernel_width = %.4g m; allowed: diameters <= %.4g m (a wider "
+                        "particles.kernel_width, smaller particles or parcels)",
+                        dp, fp.kernel_width, fp.kernel_width);
+        else
+          std::snprintf(b, sizeof b,
+                        "a particle of %.4g m (simulated diameter, parcel included) is larger than the smallest cell, "
+                        "%.4g m; the two-way transfer spreads a particle over the 8 velocity nodes around its centre, "
+                        "which needs diameters <= the cell size: use smaller particles or parcels, a coarser grid, or "
+                        "a particles.kernel_width of at least the diameter",
+                        dp, h);
         injectors[k].fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max", b);
       }
     }
@@ -155,6 +167,7 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
                                      d.periodic_z);
   ps->dem = std::make_unique<DemSystem>(std::move(part), s);
   for (const InjectorSpec& j : fp.dem.injectors) ps->dem->add_injector(j);
+  ps->kernel_variance = kernel_filter_variance(fp.kernel_width);
   return ps;
 }
 
@@ -209,10 +222,18 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
 namespace {
 // The fluid fraction the water's equations use: 1 - eps_p, held at or above the floor.
 double fluid_fraction(double eps_p) { return std::max(1.0 - eps_p, kFluidFractionFloor); }
+
+// The particles' volume fraction on the cell centres through the transfer kernel, ghosts filled.
+void transfer_volume_fraction(ParticleSystem& ps, const Grid& g, const Decomp& d, Field& eps_p) {
+  particle_volume_fraction(g, d, ps.dem->particles(), eps_p);
+  if (ps.kernel_variance <= 0) return;
+  kernel_filter(g, d, NodeLayout::centres, ps.kernel_variance, eps_p, ps.kernel_scratch);
+  fill_centre_ghosts(g, d, eps_p);
+}
 }  // namespace
 
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p) {
-  if (ps.dense) particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p);
+  if (ps.dense) transfer_volume_fraction(ps, g, d, ps.eps_p);
   if (ps.setup.volume_filtered) {
     // grad p / eps at the cell centres: central differences inside the domain, one-sided in the
     // cells next to a wall or an open face (their ghosts hold no pressure condition).
@@ -255,7 +276,7 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
     // The fluid fraction at the end of the step (the DEM has moved the particles there), on the
     // velocity nodes (the mean of the two centres beside a node; 1 on the domain's boundary
     // faces: an inflow's velocity is superficial), and its rate of change over the step.
-    particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p_end);
+    transfer_volume_fraction(ps, g, d, ps.eps_p_end);
     FluidFraction& ff = ps.fraction;
     const Field& e = ps.eps_p_end;
     const int ng = g.ng;
@@ -302,6 +323,11 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
         ps.sw(i, j, k) *= cu;
       }
     }
+  if (ps.kernel_variance > 0) {  // the force per unit volume of each node, smoothed conservatively
+    kernel_filter(g, d, NodeLayout::x_faces, ps.kernel_variance, ps.su, ps.kernel_scratch);
+    kernel_filter(g, d, NodeLayout::y_faces, ps.kernel_variance, ps.sv, ps.kernel_scratch);
+    if (g.nz > 1) kernel_filter(g, d, NodeLayout::z_faces, ps.kernel_variance, ps.sw, ps.kernel_scratch);
+  }
   if (ps.setup.volume_filtered)  // per unit mass of the water in the node's volume
     for (int k = 0; k < d.nzl; ++k)
       for (int j = 0; j < g.ny; ++j)

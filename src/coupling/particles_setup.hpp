@@ -47,6 +47,9 @@ struct FlowParticles {
   // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.
   std::string sgs_dispersion = "none";
   double sgs_time_scale = 0.635, sgs_crossing = 1.0;
+  // The transfer kernel's width (coupling/kernel_filter.hpp), m: the FWHM of the diffusion
+  // filter after the trilinear deposit; 0: the trilinear deposit alone.
+  double kernel_width = 0.0;
   // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
   // continuity and its exchange term, and the particles feel the water's pressure gradient.
   bool volume_filtered = false;
@@ -92,6 +95,10 @@ struct ParticleSystem {
   // The water as the particles see it (couple_to_fluid), for the Langevin dispersion's update at
   // the end of each fluid step's DEM advance (finish_particle_source).
   FluidAtParticles fluid;
+  // The transfer kernel: the diffusion filter's variance per axis (m^2; 0: the trilinear deposit
+  // alone) and its work field.
+  double kernel_variance = 0.0;
+  Field kernel_scratch;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -104,16 +111,16 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
 // start of the fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water. With
 // "two_way" the drag's reaction is gathered into ps.su, sv, sw.
 void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const FlowState& st, double rho, double mu);
-// Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
-// clears the reaction fields (two-way coupling). Collective.
+// Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag; through
+// the transfer kernel), and clears the reaction fields (two-way coupling). Collective.
 // With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
 // pressure p of the last step, with the body force) for the pressure-gradient force.
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
 // After it: advances the particles' Langevin sub-grid velocity over the step (sgs_dispersion =
-// "langevin"); hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
-// turns momentum into acceleration: / (rho * node volume * dt), and with the volume-filtered
-// equations / (rho * fluid fraction * node volume * dt), the fluid fraction at the end of the
-// step, which it forms with its rate of change for the projection.
+// "langevin"); hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum),
+// turns momentum into acceleration: / (rho * node volume * dt), smooths it with the transfer
+// kernel, and with the volume-filtered equations divides it by the fluid fraction at the end of
+// the step, which it forms (through the kernel) with its rate of change for the projection.
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt);
 
 // The largest outer step with which no particle moves more than half the smallest cell

@@ -212,11 +212,14 @@ namespace {
 // and z, between free-slip walls, without gravity. The water's horizontal momentum changes only
 // through the particles' reaction (advection, viscosity and the pressure of a periodic box
 // conserve it), so the total of water and particles must stay at the particles' initial
-// momentum: to round-off (1e-12 of it) after 40 fluid steps, while the particles hand most of
-// it to the water.
+// momentum: to round-off (1e-12 of it) after each of 40 fluid steps, while the particles hand
+// most of it to the water. In every step, the force the water receives (its momentum source) and
+// the particles' change of momentum add to zero in x, y and z to 1e-12 of that momentum.
 // With "four_way" the particles also collide (contacts conserve momentum too); with "two_way"
-// they do not touch each other (no particle contact in the whole run).
-void conserves_momentum(const std::string& coupling) {
+// they do not touch each other (no particle contact in the whole run). With a transfer kernel
+// 3 cells wide (kernel_width: the reaction smoothed by the diffusion filter, across the periodic
+// faces and against the walls) the force the water receives is still what the particles lose.
+void conserves_momentum(const std::string& coupling, const std::string& kernel = "") {
   std::string text = R"(
 [domain]
 length = [0.02, 0.02, 0.02]
@@ -255,6 +258,7 @@ count = 150
 diameter = 0.6e-3
 )";
   text.replace(text.find("COUPLING"), 8, coupling);
+  if (!kernel.empty()) text.replace(text.find("[[particles.materials]]"), 0, kernel + "\n");
   auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
   const Config& c = sim->cfg;
   DemSystem& dem = *sim->particles->dem;
@@ -271,20 +275,52 @@ diameter = 0.6e-3
     for (size_t i = 0; i < p.n_local; ++i) grains += p.mass(i) * (axis == 0 ? p.vel[i].x : p.vel[i].z);
     return std::array<double, 2>{water, grains};
   };
+  // The force the water receives over a step (the source per unit mass times rho, the nodes'
+  // volume and dt; y: the v nodes below the top face) against what the particles lose.
+  auto particle_momentum = [&] {
+    Vec3 m;
+    const ParticleStore& p = dem.particles();
+    for (size_t i = 0; i < p.n_local; ++i) m += p.mass(i) * p.vel[i];
+    return m;
+  };
+  auto water_received = [&](double dt) {
+    const ParticleSystem& ps = *sim->particles;
+    Vec3 f;
+    for (int k = 0; k < g.nz; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const double v = c.density * g.dx * g.dz * dt;
+          f += Vec3{v * g.dyf[j] * ps.su(i, j, k), j < g.ny - 1 ? v * g.dyc[j] * ps.sv(i, j, k) : 0.0,
+                    v * g.dyf[j] * ps.sw(i, j, k)};
+        }
+    return f;
+  };
   const auto x0 = momentum(0), z0 = momentum(2);
   const double dt = 2e-3;
+  double ex = 0, ez = 0, exchange = 0;
+  long wall_touches = 0;
   for (int n = 0; n < 40; ++n) {
+    const Vec3 p0 = particle_momentum();
     testing::coupled_step(*sim, dt);
     touches += dem.totals().contacts;
+    wall_touches += dem.totals().wall_contacts;
+    const Vec3 balance = water_received(dt) + particle_momentum() - p0;
+    exchange = std::max({exchange, std::abs(balance.x), std::abs(balance.y), std::abs(balance.z)});
+    const auto x1 = momentum(0), z1 = momentum(2);
+    ex = std::max(ex, std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1]);
+    ez = std::max(ez, std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1]);
   }
-  const auto x1 = momentum(0), z1 = momentum(2);
-  const double ex = std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1];
-  const double ez = std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1];
-  std::printf("%s: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z), %ld contacts\n",
-              coupling.c_str(), 100 * x1[0] / x0[1], ex, ez, touches);
+  exchange /= x0[1];
+  const auto x1 = momentum(0);
+  std::printf("%s%s: x momentum handed to the water %.1f %%, largest error of the total %.2e (x), %.2e (z), of the "
+              "exchange %.2e, %ld contacts\n",
+              coupling.c_str(), kernel.empty() ? "" : (", " + kernel).c_str(), 100 * x1[0] / x0[1], ex, ez, exchange,
+              touches);
   EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
   EXPECT_LT(ex, 1e-12);
   EXPECT_LT(ez, 1e-12);
+  EXPECT_EQ(wall_touches, 0);      // the particles' momentum changes by the water's force alone
+  EXPECT_LT(exchange, 1e-12);
   if (coupling == "two_way") {
     EXPECT_EQ(touches, 0);
   } else {
@@ -293,6 +329,7 @@ diameter = 0.6e-3
 }
 TEST(ParticleFluid, TwoWayCouplingConservesMomentum) { conserves_momentum("two_way"); }
 TEST(ParticleFluid, FourWayCouplingConservesMomentum) { conserves_momentum("four_way"); }
+TEST(ParticleFluid, MomentumIsConservedThroughAWideKernel) { conserves_momentum("four_way", "kernel_width = 5e-3"); }
 
 }  // namespace
 }  // namespace turbid
