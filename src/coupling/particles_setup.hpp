@@ -24,6 +24,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "coupling/fluid_forces.hpp"
 #include "flow/projection.hpp"
 #include "flow/state.hpp"
 #include "parallel/decomp.hpp"
@@ -42,7 +43,13 @@ struct FlowParticles {
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
-  bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles
+  // The LES's unresolved velocity on the particles (coupling/sgs_dispersion.hpp): "none",
+  // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.
+  std::string sgs_dispersion = "none";
+  double sgs_time_scale = 0.635, sgs_crossing = 1.0;
+  // The transfer kernel's width (coupling/kernel_filter.hpp), m: the FWHM of the diffusion
+  // filter after the trilinear deposit; 0: the trilinear deposit alone.
+  double kernel_width = 0.0;
   // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
   // continuity and its exchange term, and the particles feel the water's pressure gradient.
   bool volume_filtered = false;
@@ -85,6 +92,13 @@ struct ParticleSystem {
   Field grad_p[3];
   long floored_cells = 0;
   Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
+  // The water as the particles see it (couple_to_fluid), for the Langevin dispersion's update at
+  // the end of each fluid step's DEM advance (finish_particle_source).
+  FluidAtParticles fluid;
+  // The transfer kernel: the diffusion filter's variance per axis (m^2; 0: the trilinear deposit
+  // alone) and its work field.
+  double kernel_variance = 0.0;
+  Field kernel_scratch;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;
@@ -97,15 +111,16 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
 // start of the fluid step while the DEM sub-steps run), buoyancy; rho and mu of the water. With
 // "two_way" the drag's reaction is gathered into ps.su, sv, sw.
 void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const FlowState& st, double rho, double mu);
-// Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
-// clears the reaction fields (two-way coupling). Collective.
+// Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag; through
+// the transfer kernel), and clears the reaction fields (two-way coupling). Collective.
 // With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
 // pressure p of the last step, with the body force) for the pressure-gradient force.
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
-// After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
-// turns momentum into acceleration: / (rho * node volume * dt), and with the volume-filtered
-// equations / (rho * fluid fraction * node volume * dt), the fluid fraction at the end of the
-// step, which it forms with its rate of change for the projection.
+// After it: advances the particles' Langevin sub-grid velocity over the step (sgs_dispersion =
+// "langevin"); hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum),
+// turns momentum into acceleration: / (rho * node volume * dt), smooths it with the transfer
+// kernel, and with the volume-filtered equations divides it by the fluid fraction at the end of
+// the step, which it forms (through the kernel) with its rate of change for the projection.
 void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, double rho, double dt);
 
 // The largest outer step with which no particle moves more than half the smallest cell
