@@ -18,7 +18,7 @@ namespace turbid {
 
 namespace {
 
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '3'};  // 3: with the fluid arrays
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '4'};  // 4: with the coupled forces
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -65,6 +65,7 @@ void DemSystem::write_state(std::ostream& o) const {
   w.put_vec(fluid_.accel);
   w.put_vec(fluid_.rate);
   w.put_vec(fluid_.inertia);
+  w.put_vec(fluid_.coupled);
   // The open contacts of the locals, seen from each of them (a pair of locals twice).
   std::vector<ContactRecord> rec;
   if (lists_valid_) {
@@ -169,6 +170,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     in.read_into(fluid.accel);
     in.read_into(fluid.rate);
     in.read_into(fluid.inertia);
+    in.read_into(fluid.coupled);
     std::vector<ContactRecord> rec;
     in.read_into(rec);
     for (size_t i = 0; i < n_total; ++i) r_max_ = std::max(r_max_, q.radius[i]);

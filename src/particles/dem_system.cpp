@@ -258,7 +258,8 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
     fluid_.u_fluid.assign(p_.n_local, Vec3{});
     fluid_.accel.assign(p_.n_local, Vec3{});
     fluid_.rate.assign(p_.n_local, 0.0);
-    fluid_.inertia.clear();  // the hook sizes it when it scales
+    fluid_.inertia.clear();  // the hook sizes these when it scales, or has coupled forces
+    fluid_.coupled.clear();
     fluid_hook_(p_, fluid_);
     if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   }
@@ -290,17 +291,19 @@ double DemSystem::kick_with_fixed(double h, double dt, bool drift) {
   double moved2 = 0;
   const bool fluid = static_cast<bool>(fluid_hook_);
   const bool react = fluid && !fluid_.impulse.empty(), scaled = fluid && !fluid_.inertia.empty();
+  const bool coupled = fluid && !fluid_.coupled.empty();
   for (size_t i = 0; i < p_.n_local; ++i) {
     const double inertia = scaled ? fluid_.inertia[i] : 1.0;
+    const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
     if (fixed_material_[static_cast<size_t>(p_.material[i])]) {
       p_.vel[i] = Vec3{};
       p_.omega[i] = Vec3{};
-      if (react) fluid_.impulse[i] += (h * p_.mass(i) * fluid_.rate[i] / inertia) * fluid_.u_fluid[i];
+      if (react) fluid_.impulse[i] += (h * p_.mass(i)) * ((fluid_.rate[i] / inertia) * fluid_.u_fluid[i] + b);
       continue;
     }
     const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + (fluid ? fluid_.accel[i] : Vec3{});
     const Vec3 v0 = p_.vel[i];
-    p_.vel[i] = fluid ? relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h) : v0 + h * a;
+    p_.vel[i] = fluid ? relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h) : v0 + h * a;
     if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
     p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     if (drift) {
@@ -318,12 +321,13 @@ void DemSystem::kick(double h) {
     return;
   }
   if (fluid_hook_) {
-    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty();
+    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty(), coupled = !fluid_.coupled.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
       const Vec3 v0 = p_.vel[i];
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
-      p_.vel[i] = relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
+      p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
       if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     }
@@ -358,12 +362,13 @@ double DemSystem::kick_drift(double h, double dt) {
   const Vec3 g = s_.gravity;
   double moved2 = 0;
   if (fluid_hook_) {
-    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty();
+    const bool react = !fluid_.impulse.empty(), scaled = !fluid_.inertia.empty(), coupled = !fluid_.coupled.empty();
     for (size_t i = 0; i < p_.n_local; ++i) {
       const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + fluid_.accel[i];
       const Vec3 v0 = p_.vel[i];
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
-      p_.vel[i] = relaxed_kick(v0, inertia * a, fluid_.u_fluid[i], fluid_.rate[i], h);
+      const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
+      p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
       if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.pos[i] += dt * p_.vel[i];

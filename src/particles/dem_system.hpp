@@ -53,20 +53,22 @@ struct DemSettings {
 // What the fluid does to each local particle over the next kick (filled by the coupling, see
 // DemSystem::set_fluid): the particle relaxes towards the fluid velocity u_fluid at the rate
 // `rate` (drag force / (m |slip|), 1/s, frozen over the kick) and feels the extra acceleration
-// `accel` (buoyancy, pressure gradient); `inertia` (empty: 1) scales all accelerations for the
-// added mass of the water the particle drags along, m / (m + C_A m_fluid). A kick of length h
-// then solves
-//   dv/dt = inertia a + rate (u_fluid - v),   a = F_contact/m + g + accel
-// (rate includes the inertia factor) exactly for constant a, u_fluid and rate:
-// v -> w + (v - w) exp(-rate h), w = u_fluid + inertia a / rate, so a stiff drag (rate h >> 1) is
-// stable and the terminal velocity w is exact.
-// The water's force on each particle besides `accel` (drag, added mass) over the kicks since the
-// last hand-over has the impulse m (v_after - v_before - h a) (kg m/s), the water's reaction its
-// negative (two-way coupling, DemSystem::set_fluid's reaction hook).
+// `accel` (buoyancy, pressure gradient) and `coupled` (empty: none; the other forces of the
+// water per unit mass, lift and the water's acceleration in the added-mass force); `inertia`
+// (empty: 1) scales all accelerations for the added mass of the water the particle drags along,
+// m / (m + C_A m_fluid). A kick of length h then solves
+//   dv/dt = inertia (a + coupled) + rate (u_fluid - v),   a = F_contact/m + g + accel
+// (rate includes the inertia factor) exactly for constant a, coupled, u_fluid and rate:
+// v -> w + (v - w) exp(-rate h), w = u_fluid + inertia (a + coupled) / rate, so a stiff drag
+// (rate h >> 1) is stable and the terminal velocity w is exact.
+// The water's force on each particle besides `accel` (drag, added mass, `coupled`) over the kicks
+// since the last hand-over has the impulse m (v_after - v_before - h a) (kg m/s), the water's
+// reaction its negative (two-way coupling, DemSystem::set_fluid's reaction hook).
 struct FluidRelaxation {
   std::vector<Vec3> u_fluid, accel;
   std::vector<double> rate, inertia;
   std::vector<Vec3> impulse;
+  std::vector<Vec3> coupled;
 };
 
 struct DemTotals {  // global over ranks

@@ -342,7 +342,7 @@ TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
   ParticleStore at_rest = p;
   at_rest.vel[0] = {};
   f.added_mass = 0.0;
-  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}, {}};
+  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}, {}, {}};
   fluid_relaxation(f, at_rest, r);
   // Re = 0, eps = 0.6: f = 150 * 0.4 / (18 * 0.6)
   const double want = 18 * f.mu * 5.555555555555556 / (kRhoP * kD * kD);
