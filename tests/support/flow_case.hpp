@@ -19,6 +19,17 @@ z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 )";
 
+// Water at 20 C with the nominal kinematic viscosity, no LES model, an end time of 1 s: the
+// [fluid], [time] and [les] tables of a small laminar test case.
+inline const std::string kLaminarWater = R"([fluid]
+viscosity = 1.0e-6
+density = 998.2
+[time]
+end = 1.0
+[les]
+model = "none"
+)";
+
 inline std::unique_ptr<Simulation> make_sim(const std::string& toml_text, MPI_Comm comm = MPI_COMM_WORLD) {
   toml::table doc = toml::parse(toml_text);
   Config c = parse_config(doc);
@@ -113,6 +124,27 @@ inline void set_velocity(Simulation& sim, const Fn3& fu, const Fn3& fv, const Fn
         sim.st.w(i, j, k) = g.nz > 1 ? fw(xc, g.yc[j], zf) : 0.0;
       }
   apply_velocity_bc(sim.bnd, d, sim.st.u, sim.st.v, sim.st.w, sim.st.outflow_velocity);
+}
+
+// Sets u, v, w on every node, ghosts included, from functions of (x, y, z), with no boundary
+// condition applied: beyond the walls the ghost nodes continue the grid (the centres mirrored,
+// the faces at the ghost cells' heights), so a linear field stays linear there.
+inline void set_velocity_all_nodes(Simulation& sim, const Fn3& fu, const Fn3& fv, const Fn3& fw) {
+  const Grid& g = sim.grid;
+  const Decomp& d = sim.decomp;
+  for (int k = -g.ng; k < d.nzl + g.ng; ++k)
+    for (int j = -g.ng; j < g.ny + g.ng; ++j)
+      for (int i = -g.ng; i < d.nxl + g.ng; ++i) {
+        const double xc = (d.i0 + i + 0.5) * g.dx, xf = (d.i0 + i + 1) * g.dx;
+        const double zc = (d.k0 + k + 0.5) * g.dz, zf = (d.k0 + k + 1) * g.dz;
+        const double yc = g.yc[j];
+        // v(j) sits at yf[j + 1]; beyond the faces array continue with the ghost cells' heights
+        const double yf = j + 1 <= g.ny ? (j + 1 >= 0 ? g.yf[size_t(j + 1)] : -g.yf[size_t(-(j + 1))])
+                                        : 2 * g.ly - g.yf[size_t(2 * g.ny - (j + 1))];
+        sim.st.u(i, j, k) = fu(xf, yc, zc);
+        sim.st.v(i, j, k) = fv(xc, yf, zc);
+        sim.st.w(i, j, k) = fw(xc, yc, zf);
+      }
 }
 
 inline void set_scalar(Simulation& sim, int s, const Fn3& f) {

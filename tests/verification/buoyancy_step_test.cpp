@@ -52,14 +52,7 @@ StepError one_step(const std::vector<ScalarCase>& scalars) {
 length = [0.2, 0.1, 0.01]
 [grid]
 cells = [64, 32, 1]
-[fluid]
-viscosity = 1.0e-6
-density = 998.2
-[time]
-end = 1.0
-[les]
-model = "none"
-)";
+)" + kLaminarWater;
   for (const ScalarCase& s : scalars) text += s.toml;
   text += "[boundary]\n" + kPeriodicXZ + "y_lo = { type = \"free_slip\" }\ny_hi = { type = \"free_slip\" }\n";
   auto sim = make_sim(text);

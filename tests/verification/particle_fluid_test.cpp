@@ -35,14 +35,7 @@ length = [0.004, 0.02, 0.004]
 [grid]
 cells = [4, 16, 4]
 stretching = "tanh_bottom"
-[fluid]
-viscosity = 1.0e-6
-density = 998.2
-[time]
-end = 1.0
-[les]
-model = "none"
-[initial]
+)" + testing::kLaminarWater + R"([initial]
 velocity = [)" + std::to_string(u0) + R"(, 0.0, 0.0]
 [boundary]
 x_lo = { type = "periodic" }
@@ -83,18 +76,10 @@ TEST(ParticleFluid, InterpolationIsExactForLinearFields) {
   auto sim = testing::make_sim(settling_case("stokes", 0.0), MPI_COMM_SELF);
   const Grid& g = sim->grid;
   auto lin = [](double x, double y, double z, double a) { return a + 2.0 * x - 3.0 * y + 0.5 * z; };
-  for (int k = -g.ng; k < g.nz + g.ng; ++k)
-    for (int j = -g.ng; j < g.ny + g.ng; ++j)
-      for (int i = -g.ng; i < g.nx + g.ng; ++i) {
-        const double xc = (i + 0.5) * g.dx, xf = (i + 1) * g.dx, zc = (k + 0.5) * g.dz, zf = (k + 1) * g.dz;
-        const double yc = g.yc[j];
-        // v(j) sits at yf[j + 1]; beyond the faces array continue with the ghost cells' heights
-        const double yf = j + 1 <= g.ny ? (j + 1 >= 0 ? g.yf[size_t(j + 1)] : -g.yf[size_t(-(j + 1))])
-                                        : 2 * g.ly - g.yf[size_t(2 * g.ny - (j + 1))];
-        sim->st.u(i, j, k) = lin(xf, yc, zc, 1.0);
-        sim->st.v(i, j, k) = lin(xc, yf, zc, 2.0);
-        sim->st.w(i, j, k) = lin(xc, yc, zf, 3.0);
-      }
+  testing::set_velocity_all_nodes(
+      *sim, [&](double x, double y, double z) { return lin(x, y, z, 1.0); },
+      [&](double x, double y, double z) { return lin(x, y, z, 2.0); },
+      [&](double x, double y, double z) { return lin(x, y, z, 3.0); });
   FluidAtParticles f;
   f.grid = &g;
   f.decomp = &sim->decomp;

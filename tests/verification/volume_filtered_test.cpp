@@ -36,14 +36,7 @@ gravity = 0.0
 body_force = [)" + std::to_string(body_force) + R"(, 0.0, 0.0]
 [grid]
 cells = [8, 4, 4]
-[fluid]
-viscosity = 1.0e-6
-density = 998.2
-[time]
-end = 1.0
-[les]
-model = "none"
-[boundary]
+)" + testing::kLaminarWater + R"([boundary]
 y_lo = { type = "free_slip" }
 y_hi = { type = "free_slip" }
 )" + testing::kPeriodicXZ + R"(
