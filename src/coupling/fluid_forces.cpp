@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "sediment/settling.hpp"
 
@@ -32,6 +33,31 @@ double DiFeliceDrag::factor(double re, double eps) const {
   const double l = 1.5 - std::log10(rep);
   const double chi = 3.7 - 0.65 * std::exp(-0.5 * l * l);
   return cd * re * std::pow(eps, 2.0 - chi) / 24.0;
+}
+
+double BeetstraDrag::factor(double re, double eps) const {
+  eps = std::clamp(eps, GidaspowDrag::eps_min, 1.0);
+  const double phi = 1.0 - eps, res = eps * re;
+  const double stokes_part = 10.0 * phi / (eps * eps) + eps * eps * (1.0 + 1.5 * std::sqrt(phi));
+  if (res <= 0) return eps * stokes_part;  // the inertial part vanishes as Re_s^1.16 and faster
+  const double inertial = 0.413 * res / (24.0 * eps * eps) * (1.0 / eps + 3.0 * phi * eps + 8.4 * std::pow(res, -0.343)) /
+                          (1.0 + std::pow(10.0, 3.0 * phi) * std::pow(res, -0.5 * (1.0 + 4.0 * phi)));
+  return eps * (stokes_part + inertial);
+}
+
+double SaffmanMeiLift::correction(double re_p, double re_omega) {
+  if (re_p <= 0) return 1.0;  // Saffman's limit
+  const double beta = 0.5 * re_omega / re_p;
+  if (re_p > 40.0) return 0.0524 * std::sqrt(beta * re_p);
+  const double a = 0.3314 * std::sqrt(beta);
+  return (1.0 - a) * std::exp(-0.1 * re_p) + a;
+}
+
+Vec3 SaffmanMeiLift::force(double d, double rho, double mu, const Vec3& slip, const Vec3& omega) const {
+  const double w = norm(omega);
+  if (w <= 0) return {};
+  const double re_p = rho * norm(slip) * d / mu, re_omega = rho * w * d * d / mu;
+  return (6.46 / 4.0 * d * d * std::sqrt(rho * mu / w) * correction(re_p, re_omega)) * cross(slip, omega);
 }
 
 namespace {
@@ -208,6 +234,29 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
       if (r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
       r.inertia[i] = inertia;
     }
+    // The forces whose reaction the water takes besides the drag's, per unit mass of a real particle.
+    if (!f.vorticity && !f.fluid_acceleration) continue;
+    if (r.coupled.size() != p.n_local) r.coupled.assign(p.n_local, Vec3{});
+    Vec3 extra{};
+    if (f.vorticity) {
+      const Vec3 omega{trilinear(f.vorticity[0], b.xc, b.yc, b.zc), trilinear(f.vorticity[1], b.xc, b.yc, b.zc),
+                       trilinear(f.vorticity[2], b.xc, b.yc, b.zc)};
+      const Vec3 lift = std::visit(
+          [&](const auto& law) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(law)>, NoLift>) return Vec3{};
+            else return law.force(d, f.rho, f.mu, uf - p.vel[i], omega);
+          },
+          f.lift);
+      extra += (1.0 / (rho_p * std::numbers::pi / 6.0 * d * d * d)) * lift;
+    }
+    if (f.fluid_acceleration) {
+      const Vec3 dudt{trilinear(f.fluid_acceleration[0], b.xc, b.yc, b.zc),
+                      trilinear(f.fluid_acceleration[1], b.xc, b.yc, b.zc),
+                      trilinear(f.fluid_acceleration[2], b.xc, b.yc, b.zc)};
+      // The Tchen term's pressure part is the pressure-gradient force where that is on.
+      extra += (f.rho / rho_p * ((f.grad_p ? 0.0 : 1.0) + f.added_mass)) * dudt;
+    }
+    r.coupled[i] = extra;
   }
 }
 
@@ -257,6 +306,57 @@ void fill_centre_ghosts(const Grid& g, const Decomp& d, Field& eps_p) {
         if (!d.periodic_z && d.owns_south_boundary()) eps_p(i, j, -m) = eps_p(i, j, 0);
         if (!d.periodic_z && d.owns_north_boundary()) eps_p(i, j, d.nzl - 1 + m) = eps_p(i, j, d.nzl - 1);
       }
+}
+
+void allocate_fluid_kinematics(FluidKinematics& k, const Grid& g, const Decomp& d) {
+  for (int c = 0; c < 3; ++c) {
+    if (k.vorticity_on) k.vorticity[c] = Field(d.nxl, g.ny, d.nzl, g.ng);
+    if (k.acceleration_on) k.acceleration[c] = k.previous[c] = Field(d.nxl, g.ny, d.nzl, g.ng);
+  }
+  k.has_previous = false;
+}
+
+void update_fluid_kinematics(FluidKinematics& k, const Grid& g, const Decomp& d) {
+  if (!k.vorticity_on && !k.acceleration_on) return;
+  const Field &u = *k.u, &v = *k.v, &w = *k.w;
+  const bool three_d = g.nz > 1;
+  // The cell-centre velocity of cell (i, j, k), one cell beyond the block included.
+  auto centre = [&](int i, int j, int kk) {
+    return Vec3{0.5 * (u(i - 1, j, kk) + u(i, j, kk)), 0.5 * (v(i, j - 1, kk) + v(i, j, kk)),
+                three_d ? 0.5 * (w(i, j, kk - 1) + w(i, j, kk)) : 0.0};
+  };
+  const double t = *k.time, dt = t - k.previous_time;
+  const bool time_derivative = k.acceleration_on && k.has_previous && dt > 0;
+  for (int kk = 0; kk < d.nzl; ++kk)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < d.nxl; ++i) {
+        const Vec3 uc = centre(i, j, kk);
+        // grad[a] = d uc / d x_a
+        const Vec3 grad[3] = {(0.5 / g.dx) * (centre(i + 1, j, kk) - centre(i - 1, j, kk)),
+                              (1.0 / (g.yc[j + 1] - g.yc[j - 1])) * (centre(i, j + 1, kk) - centre(i, j - 1, kk)),
+                              three_d ? (0.5 / g.dz) * (centre(i, j, kk + 1) - centre(i, j, kk - 1)) : Vec3{}};
+        if (k.vorticity_on) {
+          k.vorticity[0](i, j, kk) = grad[1].z - grad[2].y;
+          k.vorticity[1](i, j, kk) = grad[2].x - grad[0].z;
+          k.vorticity[2](i, j, kk) = grad[0].y - grad[1].x;
+        }
+        if (k.acceleration_on) {
+          Vec3 a = uc.x * grad[0] + uc.y * grad[1] + uc.z * grad[2];
+          for (int c = 0; c < 3; ++c) {
+            if (time_derivative) a[c] += (uc[c] - k.previous[c](i, j, kk)) / dt;
+            k.acceleration[c](i, j, kk) = a[c];
+            k.previous[c](i, j, kk) = uc[c];
+          }
+        }
+      }
+  for (int c = 0; c < 3; ++c) {
+    if (k.vorticity_on) fill_centre_ghosts(g, d, k.vorticity[c]);
+    if (k.acceleration_on) fill_centre_ghosts(g, d, k.acceleration[c]);
+  }
+  if (k.acceleration_on) {
+    k.previous_time = t;
+    k.has_previous = true;
+  }
 }
 
 }  // namespace turbid

@@ -13,8 +13,16 @@
 // Added mass (coefficient C_A, 1/2 for a sphere): the particle accelerates with the water it
 // drags along, m + C_A rho_f V; with still surroundings every acceleration is scaled by
 // rho_p / (rho_p + C_A rho_f), which makes the Stokes relaxation time the seed paper's eq. 41,
-// (2 rho_p + rho_f) d^2 / (36 mu) for C_A = 1/2. (The water's own acceleration Du/Dt in the
-// added-mass force is left out.) The dynamic pressure gradient and lift are not included yet.
+// (2 rho_p + rho_f) d^2 / (36 mu) for C_A = 1/2.
+// The water's acceleration (fluid_acceleration): the added-mass force is C_A rho_f V (Du/Dt -
+// dv/dt), and the undisturbed flow's stresses push the particle with rho_f V Du/Dt (the
+// fluid-acceleration or Tchen term; with gravity it is rho_f V (Du/Dt - g), whose -rho_f V g is
+// the buoyancy above). Per unit particle mass they add (rho_f / rho_p)(1 + C_A) Du/Dt; with the
+// volume-filtered equations the particles already feel the water's pressure gradient, which is
+// the Tchen term's pressure part, so only (rho_f / rho_p) C_A Du/Dt is added. Du/Dt is formed on
+// the cell centres at the start of each fluid step (FluidKinematics). The forces' reaction
+// reaches the water with the drag's (two-way coupling).
+// Lift (LiftLaw): Saffman-Mei, from the water's vorticity at the particle (FluidKinematics).
 // Sub-grid dispersion (sgs_dispersion): the velocity the particle sees is the resolved one plus
 // an unresolved part u' = sqrt(2 k / 3) xi, xi a standard normal vector drawn afresh each fluid
 // step, k = (nu_t / (C_k Delta))^2 the SGS kinetic energy of the eddy-viscosity closure
@@ -62,7 +70,67 @@ struct WenYuDrag {
 struct DiFeliceDrag {
   double factor(double re, double eps) const;
 };
-using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag, GidaspowDrag, WenYuDrag, DiFeliceDrag>;
+// Beetstra, van der Hoef & Kuipers (2007, AIChE J. 53:489), a fit to lattice-Boltzmann
+// simulations of flow through fixed random arrays of equal spheres (solid fraction phi = 1 - eps
+// from 0.1 to 0.6, Re_s up to 1000). With the superficial slip eps |u - v| and its Reynolds
+// number Re_s = eps Re, the drag normalised by the Stokes drag at the superficial slip is
+//   F(phi, Re_s) = F_drag / (3 pi mu d eps |u - v|)
+//     = 10 phi / eps^2 + eps^2 (1 + 1.5 sqrt(phi))
+//       + 0.413 Re_s / (24 eps^2) (1 / eps + 3 phi eps + 8.4 Re_s^-0.343) / (1 + 10^(3 phi) Re_s^-(1 + 4 phi) / 2),
+// F_drag the force without the pressure-gradient part (-V grad p; the mean pressure gradient of
+// an array carries n F_drag / eps), as the other laws here; so f = eps F(1 - eps, eps Re). Limits:
+// f -> 1 (Stokes) as phi -> 0 and Re -> 0; at eps = 1 the single sphere's correction, 6 % below
+// Schiller-Naumann at Re = 1-10 and 16 % above it at Re = 100. At low Re it drags more than Wen &
+// Yu (the sqrt(phi) screening of a fixed array: at phi = 0.1, 2.19 against 1.32): a law for beds
+// and packings; the hindered settling of a mobile suspension (Richardson-Zaki) is Wen & Yu's.
+// The fluid fraction is held at or above eps_min like the others.
+struct BeetstraDrag {
+  double factor(double re, double eps) const;
+};
+using DragLaw = std::variant<StokesDrag, SchillerNaumannDrag, GidaspowDrag, WenYuDrag, DiFeliceDrag, BeetstraDrag>;
+
+// Lift laws: the force on a particle slipping through a sheared flow, with the vorticity omega of
+// the water at the particle.
+struct NoLift {};
+// Saffman (1965, J. Fluid Mech. 22:385; 1968 corrigendum) with Mei's (1992, Int. J. Multiphase
+// Flow 18:145) correction for finite Reynolds number, as in the Saffman-Mei lift of
+// Euler-Lagrange codes:
+//   F_L = (6.46 / 4) d^2 sqrt(rho mu / |omega|) C ((u - v) x omega),
+//   C = (1 - 0.3314 sqrt(beta)) exp(-Re_p / 10) + 0.3314 sqrt(beta)   (Re_p <= 40),
+//   C = 0.0524 sqrt(beta Re_p)                                         (Re_p > 40),
+//   beta = Re_omega / (2 Re_p), Re_omega = rho |omega| d^2 / mu, Re_p = rho |u - v| d / mu.
+// (6.46 / 4 = 1.615: Saffman's 6.46 mu a^2 |u - v| sqrt(|omega| / nu) with the radius a = d / 2;
+// C -> 1 as Re_p -> 0.) For a particle lagging behind the water in a shear flow the lift points
+// to the faster side. Saffman's analysis needs Re_p << sqrt(Re_omega) << 1; Mei fitted C for
+// 0.1 <= Re_p <= 100 and 0.005 <= beta <= 0.4.
+struct SaffmanMeiLift {
+  static double correction(double re_p, double re_omega);
+  // The force (N) on one sphere of diameter d with slip u - v in vorticity omega.
+  Vec3 force(double d, double rho, double mu, const Vec3& slip, const Vec3& omega) const;
+};
+using LiftLaw = std::variant<NoLift, SaffmanMeiLift>;
+
+// The water's velocity gradients at the cell centres, formed at the start of each fluid step
+// (update_fluid_kinematics) for the lift (vorticity) and the fluid-acceleration force (Du/Dt).
+// From the cell-centre velocity uc (the mean of the two faces around a centre), with central
+// differences between neighbouring centres (the ghost nodes carry the boundary conditions: a
+// shear profile u = G y over a no-slip wall at y = 0 is differenced exactly):
+//   omega = curl uc;   Du/Dt = (uc^n - uc^(n-1)) / (t^n - t^(n-1)) + (uc^n . grad) uc^n,
+// the time derivative one fluid step behind (the particles step before the water), zero in the
+// first step of a run or after a restart (the previous velocity is not in a checkpoint). Ghosts
+// filled as fill_centre_ghosts does.
+struct FluidKinematics {
+  const Field *u = nullptr, *v = nullptr, *w = nullptr;  // the water's velocity (ghosts valid)
+  const double* time = nullptr;                         // the time of u, v, w
+  bool vorticity_on = false, acceleration_on = false;
+  Field vorticity[3], acceleration[3], previous[3];
+  double previous_time = 0;
+  bool has_previous = false;
+};
+// Allocates the fields k needs on the fluid's layout (u, v, w, time and the flags set first).
+void allocate_fluid_kinematics(FluidKinematics& k, const Grid& g, const Decomp& d);
+// Forms the vorticity and Du/Dt of the current velocity (collective).
+void update_fluid_kinematics(FluidKinematics& k, const Grid& g, const Decomp& d);
 
 // The fluid as the particles see it over one fluid step: velocity fields with valid ghosts (one
 // layer around the block is enough), density, dynamic viscosity, gravity.
@@ -87,6 +155,12 @@ struct FluidAtParticles {
   // then feels -(rho_f / rho_p) (g - body_force + grad p) per unit mass, the buoyancy included.
   const Field* grad_p = nullptr;  // three fields: x, y, z
   Vec3 body_force{0, 0, 0};
+  // Lift (NoLift: none) from the water's vorticity at the cell centres (three fields, ghosts
+  // valid), and the water's acceleration Du/Dt there for the added-mass and fluid-acceleration
+  // forces (null: left out).
+  LiftLaw lift = NoLift{};
+  const Field* vorticity = nullptr;
+  const Field* fluid_acceleration = nullptr;
 };
 
 // The fluid velocity at x (global coordinates, inside this rank's block or at most a cell beyond

@@ -13,6 +13,15 @@
 
 namespace turbid {
 
+namespace {
+
+// The drag laws that read the particles' volume fraction around each particle.
+bool voidage_dependent_drag(const std::string& drag) {
+  return drag == "gidaspow" || drag == "wen_yu" || drag == "di_felice" || drag == "beetstra";
+}
+
+}  // namespace
+
 FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   FlowParticles fp;
   TableReader root(doc, "");
@@ -32,8 +41,10 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
     d.fail("coupling", "is \"" + fp.coupling + "\", but fluid.solve = false: there is no water to couple to (\"none\")");
   // One- and two-way coupling leave out the collisions between particles (walls stay).
   s.particle_contacts = fp.coupling == "none" || fp.coupling == "four_way";
-  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice"});
+  fp.drag = d.choice("drag", "schiller_naumann", {"schiller_naumann", "stokes", "gidaspow", "wen_yu", "di_felice", "beetstra"});
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
+  fp.lift = d.choice("lift", "none", {"none", "saffman_mei"});
+  fp.fluid_acceleration = d.boolean("fluid_acceleration", false);
   fp.sgs_dispersion = d.boolean("sgs_dispersion", false);
   fp.volume_filtered = d.boolean("volume_filtered", false);
   if (fp.volume_filtered && fp.coupling != "two_way" && fp.coupling != "four_way")
@@ -167,7 +178,19 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   if (ps.setup.drag == "wen_yu") f.drag = WenYuDrag{};
   if (ps.setup.drag == "di_felice") f.drag = DiFeliceDrag{};
   if (ps.setup.drag == "gidaspow") f.drag = GidaspowDrag{};
-  const bool dense_drag = ps.setup.drag == "gidaspow" || ps.setup.drag == "wen_yu" || ps.setup.drag == "di_felice";
+  if (ps.setup.drag == "beetstra") f.drag = BeetstraDrag{};
+  const bool dense_drag = voidage_dependent_drag(ps.setup.drag);
+  FluidKinematics& kin = ps.kinematics;
+  kin.u = &st.u;
+  kin.v = &st.v;
+  kin.w = &st.w;
+  kin.time = &st.time;
+  kin.vorticity_on = ps.setup.lift != "none";
+  kin.acceleration_on = ps.setup.fluid_acceleration;
+  allocate_fluid_kinematics(kin, g, d);
+  if (ps.setup.lift == "saffman_mei") f.lift = SaffmanMeiLift{};
+  if (kin.vorticity_on) f.vorticity = kin.vorticity;
+  if (kin.acceleration_on) f.fluid_acceleration = kin.acceleration;
   if (dense_drag || ps.setup.volume_filtered) {
     ps.dense = true;
     ps.eps_p = Field(d.nxl, g.ny, d.nzl, g.ng);
@@ -200,6 +223,7 @@ double fluid_fraction(double eps_p) { return std::max(1.0 - eps_p, kFluidFractio
 
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p) {
   if (ps.dense) particle_volume_fraction(g, d, ps.dem->particles(), ps.eps_p);
+  update_fluid_kinematics(ps.kinematics, g, d);
   if (ps.setup.volume_filtered) {
     // grad p / eps at the cell centres: central differences inside the domain, one-sided in the
     // cells next to a wall or an open face (their ghosts hold no pressure condition).

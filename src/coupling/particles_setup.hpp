@@ -24,6 +24,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "coupling/fluid_forces.hpp"
 #include "flow/projection.hpp"
 #include "flow/state.hpp"
 #include "parallel/decomp.hpp"
@@ -42,6 +43,8 @@ struct FlowParticles {
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
+  std::string lift = "none";              // lift law: "none", "saffman_mei"
+  bool fluid_acceleration = false;        // the water's Du/Dt in the added-mass and Tchen forces
   bool sgs_dispersion = false;            // the LES's unresolved velocity on the particles
   // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
   // continuity and its exchange term, and the particles feel the water's pressure gradient.
@@ -84,6 +87,9 @@ struct ParticleSystem {
   Field eps_p_end;
   Field grad_p[3];
   long floored_cells = 0;
+  // Lift and the fluid-acceleration force: the water's vorticity and Du/Dt at the cell centres,
+  // formed by start_particle_source.
+  FluidKinematics kinematics;
   Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
@@ -100,7 +106,8 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
 // Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag), and
 // clears the reaction fields (two-way coupling). Collective.
 // With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
-// pressure p of the last step, with the body force) for the pressure-gradient force.
+// pressure p of the last step, with the body force) for the pressure-gradient force; with lift
+// or the fluid-acceleration force the water's vorticity and Du/Dt (ps.kinematics).
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
 // After it: hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum) and
 // turns momentum into acceleration: / (rho * node volume * dt), and with the volume-filtered

@@ -200,8 +200,11 @@ namespace {
 // momentum: to round-off (1e-12 of it) after 40 fluid steps, while the particles hand most of
 // it to the water.
 // With "four_way" the particles also collide (contacts conserve momentum too); with "two_way"
-// they do not touch each other (no particle contact in the whole run).
-void conserves_momentum(const std::string& coupling) {
+// they do not touch each other (no particle contact in the whole run). With the lift and the
+// water's acceleration (forces = their keys) the water takes their reaction too: the total
+// stays to round-off while the lift acts (its largest acceleration on a particle is printed and
+// must be more than 1e-3 of the drag's).
+void conserves_momentum(const std::string& coupling, const std::string& forces = "") {
   std::string text = R"(
 [domain]
 length = [0.02, 0.02, 0.02]
@@ -239,7 +242,7 @@ velocity = [-0.1, -0.05, -0.05]
 count = 150
 diameter = 0.6e-3
 )";
-  text.replace(text.find("COUPLING"), 8, coupling);
+  text.replace(text.find("\"COUPLING\""), 10, "\"" + coupling + "\"\n" + forces);
   auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
   const Config& c = sim->cfg;
   DemSystem& dem = *sim->particles->dem;
@@ -258,15 +261,24 @@ diameter = 0.6e-3
   };
   const auto x0 = momentum(0), z0 = momentum(2);
   const double dt = 2e-3;
+  double coupled_max = 0, drag_max = 0;
   for (int n = 0; n < 40; ++n) {
     testing::coupled_step(*sim, dt);
     touches += dem.totals().contacts;
+    const FluidRelaxation& r = dem.fluid();
+    const ParticleStore& p = dem.particles();
+    for (size_t i = 0; i < r.coupled.size(); ++i) coupled_max = std::max(coupled_max, norm(r.coupled[i]));
+    for (size_t i = 0; i < p.n_local; ++i) drag_max = std::max(drag_max, r.rate[i] * norm(r.u_fluid[i] - p.vel[i]));
   }
   const auto x1 = momentum(0), z1 = momentum(2);
   const double ex = std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1];
   const double ez = std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1];
-  std::printf("%s: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z), %ld contacts\n",
-              coupling.c_str(), 100 * x1[0] / x0[1], ex, ez, touches);
+  std::printf("%s: x momentum handed to the water %.1f %%, error of the total %.2e (x), %.2e (z), %ld contacts; "
+              "largest lift and fluid-acceleration force %.3g m/s2 (drag %.3g m/s2)\n",
+              coupling.c_str(), 100 * x1[0] / x0[1], ex, ez, touches, coupled_max, drag_max);
+  if (!forces.empty()) {
+    EXPECT_GT(coupled_max, 1e-3 * drag_max);
+  }
   EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
   EXPECT_LT(ex, 1e-12);
   EXPECT_LT(ez, 1e-12);
@@ -278,6 +290,9 @@ diameter = 0.6e-3
 }
 TEST(ParticleFluid, TwoWayCouplingConservesMomentum) { conserves_momentum("two_way"); }
 TEST(ParticleFluid, FourWayCouplingConservesMomentum) { conserves_momentum("four_way"); }
+TEST(ParticleFluid, LiftAndFluidAccelerationConserveMomentum) {
+  conserves_momentum("four_way", "lift = \"saffman_mei\"\nfluid_acceleration = true");
+}
 
 }  // namespace
 }  // namespace turbid
