@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <variant>
 
 #include "core/config_reader.hpp"
 #include "coupling/fluid_forces.hpp"
 #include "flow/operators.hpp"
+#include "sediment/settling.hpp"
 
 namespace turbid {
 
@@ -18,6 +20,65 @@ namespace {
 // The drag laws that read the particles' volume fraction around each particle.
 bool voidage_dependent_drag(const std::string& drag) {
   return drag == "gidaspow" || drag == "wen_yu" || drag == "di_felice" || drag == "beetstra";
+}
+
+// Warnings (rank 0, on stderr) where the force laws are used outside the range they were made
+// for, judged before the run from each injector: the Reynolds number of its largest particles
+// settling at their terminal velocity in still water (Schiller-Naumann), and the solid fraction
+// its count places in its region.
+void warn_outside_validity(const FlowParticles& fp, const Config& c) {
+  int initialised = 0, rank = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0 || fp.coupling == "none") return;
+  const Vec3 g = fp.dem.settings.gravity;
+  const FluidProperties water{c.density, c.nu * c.density, norm(g)};
+  auto warn = [](const char* text) { std::fprintf(stderr, "warning: %s\n", text); };
+  char b[600];
+  for (size_t k = 0; k < fp.dem.injectors.size(); ++k) {
+    const InjectorSpec& j = fp.dem.injectors[k];
+    const double d = max_diameter(j.size);
+    const double wt = SchillerNaumann{}.terminal_velocity({d, j.density}, water);
+    const double re = wt * d / c.nu;
+    const char* drag = fp.drag.c_str();
+    auto re_above = [&](const char* key, const char* value, double limit, const char* instead) {
+      if (re <= limit) return;
+      std::snprintf(b, sizeof b,
+                    "particles.%s = \"%s\" holds for particle Reynolds numbers up to %g; the largest particles of "
+                    "particles.injection[%zu] (d = %.4g m, %.4g kg/m3) settle at Re_p = %.3g (terminal velocity %.3g m/s, "
+                    "Schiller-Naumann)%s",
+                    key, value, limit, k, d, j.density, re, wt, instead);
+      warn(b);
+    };
+    if (fp.drag == "stokes") re_above("drag", drag, 1.0, ": use \"schiller_naumann\"");
+    if (fp.drag == "beetstra") re_above("drag", drag, 1000.0, ": the fit is extrapolated beyond its data");
+    if (fp.lift == "saffman_mei") re_above("lift", "saffman_mei", 100.0, ": Mei's correction is extrapolated beyond its fit");
+    // The solid fraction a count injector of a packing's worth of particles (100 or more) places
+    // in its region (the centres' box widened by a diameter; a patch has no volume).
+    const Vec3 size = j.hi - j.lo;
+    if (j.count < 100 || size.x <= 0 || size.y <= 0 || size.z <= 0) continue;
+    Rng rng(j.seed);
+    double d3 = 0;
+    for (int n = 0; n < 1000; ++n) d3 += std::pow(sample_diameter(j.size, rng), 3) / 1000;
+    const double dp = std::cbrt(j.parcel) * d;
+    const double phi =
+        double(j.count) * j.parcel * std::numbers::pi / 6 * d3 / ((size.x + dp) * (size.y + dp) * (size.z + dp));
+    auto phi_above = [&](double limit, const char* range, const char* instead) {
+      if (phi <= limit) return;
+      std::snprintf(b, sizeof b,
+                    "particles.drag = \"%s\" is a law for %s; particles.injection[%zu] places a solid fraction of "
+                    "%.3g in its region: use %s",
+                    drag, range, k, phi, instead);
+      warn(b);
+    };
+    if (!voidage_dependent_drag(fp.drag))
+      phi_above(0.05,
+                "an isolated particle (solid fractions up to 0.05, where the neighbours' hindrance, eps^-3.65 in Wen & "
+                "Yu, stays under 20 %)",
+                "\"gidaspow\", \"di_felice\", \"wen_yu\" or \"beetstra\", which read the fluid fraction");
+    if (fp.drag == "wen_yu")
+      phi_above(0.2, "fluid fractions above 0.8 (solid fractions up to 0.2)", "\"gidaspow\" (Ergun below 0.8) or \"beetstra\"");
+  }
 }
 
 }  // namespace
@@ -84,7 +145,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
       }
     }
   read_dem_models(d, fp.dem);
-  if (fp.coupling == "two_way" || fp.coupling == "four_way") {
+  if (fp.coupling == "two_way" || fp.coupling == "four_way" || (fp.coupling == "one_way" && voidage_dependent_drag(fp.drag))) {
     // The transfer to the grid puts a particle's force (and volume) on the 8 nodes around its
     // centre: a particle larger than a cell would load a few nodes with more than they hold.
     const std::vector<double> yf =
@@ -99,8 +160,9 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
         char b[400];
         std::snprintf(b, sizeof b,
                       "a particle of %.4g m (simulated diameter, parcel included) is larger than the smallest cell, "
-                      "%.4g m; the two-way transfer spreads a particle over the 8 velocity nodes around its centre, "
-                      "which needs diameters <= the cell size: use smaller particles or parcels, or a coarser grid",
+                      "%.4g m; the transfer to the grid (two-way reaction, volume fraction) spreads a particle over the "
+                      "8 nodes around its centre, which needs diameters <= the cell size: use smaller particles or "
+                      "parcels, or a coarser grid",
                       dp, h);
         injectors[k].fail(std::holds_alternative<FixedSize>(j.size) ? "diameter" : "d_max", b);
       }
@@ -108,6 +170,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   }
   d.finish();
   dem_time_step(fp.dem, "particles.dt");
+  warn_outside_validity(fp, c);
   return fp;
 }
 
