@@ -19,6 +19,9 @@ z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 )";
 
+// A [boundary] table: free-slip floor and lid, periodic in x and z.
+inline const std::string kFreeSlipYPeriodicXZ = "[boundary]\ny_lo = { type = \"free_slip\" }\ny_hi = { type = \"free_slip\" }\n" + kPeriodicXZ;
+
 // Water at 20 C with the nominal kinematic viscosity, no LES model, an end time of 1 s: the
 // [fluid], [time] and [les] tables of a small laminar test case.
 inline const std::string kLaminarWater = R"([fluid]
@@ -29,6 +32,20 @@ end = 1.0
 [les]
 model = "none"
 )";
+
+// A material of quartz's density and an injector that is never due (start = 100 s), for tests
+// that place their particles by hand (DemSystem::add_particle); the injector's diameter sizes
+// the contact search and the time step.
+inline std::string hand_placed_quartz(const std::string& diameter, const std::string& youngs_modulus) {
+  return R"(
+[[particles.materials]]
+density = 2650.0
+youngs_modulus = )" + youngs_modulus + R"(
+[[particles.injection]]  # never due
+start = 100.0
+count = 1
+diameter = )" + diameter + "\n";
+}
 
 inline std::unique_ptr<Simulation> make_sim(const std::string& toml_text, MPI_Comm comm = MPI_COMM_WORLD) {
   toml::table doc = toml::parse(toml_text);

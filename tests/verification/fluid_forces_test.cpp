@@ -45,22 +45,11 @@ body_force = [)" + body_force + R"(, 0.0, 0.0]
 cells = [4, 8, 4]
 stretching = "tanh_bottom"
 )" + testing::kLaminarWater + R"(
-[boundary]
-y_lo = { type = "free_slip" }
-y_hi = { type = "free_slip" }
-)" + testing::kPeriodicXZ + R"(
+)" + testing::kFreeSlipYPeriodicXZ + R"(
 [particles]
 coupling = "one_way"
 drag = "stokes"
-)" + particle_lines + R"(
-[[particles.materials]]
-density = 2650.0
-youngs_modulus = 5e6
-[[particles.injection]]  # never due: the particles are placed by hand
-start = 100.0
-count = 1
-diameter = 100e-6
-)";
+)" + particle_lines + testing::hand_placed_quartz("100e-6", "5e6");
 }
 
 // Sets u, v, w on every node, ghosts included, to a linear field A x + c (exact for the

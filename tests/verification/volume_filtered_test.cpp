@@ -36,10 +36,7 @@ gravity = 0.0
 body_force = [)" + std::to_string(body_force) + R"(, 0.0, 0.0]
 [grid]
 cells = [8, 4, 4]
-)" + testing::kLaminarWater + R"([boundary]
-y_lo = { type = "free_slip" }
-y_hi = { type = "free_slip" }
-)" + testing::kPeriodicXZ + R"(
+)" + testing::kLaminarWater + R"()" + testing::kFreeSlipYPeriodicXZ + R"(
 [particles]
 coupling = "two_way"
 drag = "gidaspow"
