@@ -4,7 +4,9 @@
 // rank. After 10 fluid steps the water's velocity (gathered) and the particles' positions agree
 // with the 1-rank run to round-off amplified by the steps: 1e-10 relative and 1e-12 m (FlowMpi
 // holds the flow alone to 1e-11). A reaction left in a ghost node, or added twice, moves the
-// water by the size of the source itself (1e-3 of its velocity and more).
+// water by the size of the source itself (1e-3 of its velocity and more). With the lift and the
+// water's acceleration on (their vorticity and Du/Dt formed on each rank's cells, ghosts from the
+// neighbour), the same.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +20,7 @@
 namespace turbid {
 namespace {
 
-std::string two_way_case(const std::string& ranks) {
+std::string two_way_case(const std::string& ranks, const std::string& forces) {
   return R"(
 [domain]
 length = [0.02, 0.02, 0.02]
@@ -39,6 +41,7 @@ z_lo = { type = "periodic" }
 z_hi = { type = "periodic" }
 [particles]
 coupling = "four_way"  # two-way reaction and collisions
+)" + forces + R"(
 [[particles.materials]]
 density = 2500.0
 youngs_modulus = 5e6
@@ -56,9 +59,9 @@ struct CoupledRun {
   Config cfg;
 };
 
-CoupledRun run(const std::string& ranks, MPI_Comm comm) {
+CoupledRun run(const std::string& ranks, MPI_Comm comm, const std::string& forces = "") {
   CoupledRun r;
-  r.sim = testing::make_coupled_sim(two_way_case(ranks), comm);
+  r.sim = testing::make_coupled_sim(two_way_case(ranks, forces), comm);
   r.cfg = r.sim->cfg;
   Simulation& s = *r.sim;
   s.particles->dem->initialize();
@@ -66,8 +69,8 @@ CoupledRun run(const std::string& ranks, MPI_Comm comm) {
   return r;
 }
 
-void compare(const std::string& ranks) {
-  const CoupledRun par = run(ranks, MPI_COMM_WORLD), ser = run("[1, 1]", MPI_COMM_SELF);
+void compare(const std::string& ranks, const std::string& forces = "") {
+  const CoupledRun par = run(ranks, MPI_COMM_WORLD, forces), ser = run("[1, 1]", MPI_COMM_SELF, forces);
   double fluid = 0;
   for (auto f : {&FlowState::u, &FlowState::v, &FlowState::w})
     fluid = std::max(fluid, testing::max_rel_diff(testing::gather(*ser.sim, ser.sim->st.*f),
@@ -83,8 +86,8 @@ void compare(const std::string& ranks) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
-    std::printf("two-way, grid.ranks = %s: water %.2e relative, particles %.2e m; water speed up to %.3g m/s\n",
-                ranks.c_str(), fluid, worst, umax);
+    std::printf("two-way%s, grid.ranks = %s: water %.2e relative, particles %.2e m; water speed up to %.3g m/s\n",
+                forces.empty() ? "" : " with lift and Du/Dt", ranks.c_str(), fluid, worst, umax);
   EXPECT_GT(umax, 1e-3);
   EXPECT_LT(fluid, 1e-10);
   EXPECT_LT(worst, 1e-12);
@@ -117,6 +120,9 @@ TEST(TwoWayMpi, VolumeFractionHoldsTheParticlesVolume) {
 
 TEST(TwoWayMpi, XSplitMatchesOneRank) { compare("[2, 1]"); }
 TEST(TwoWayMpi, ZSplitMatchesOneRank) { compare("[1, 2]"); }
+TEST(TwoWayMpi, LiftAndFluidAccelerationMatchOneRank) {
+  compare("[2, 1]", "lift = \"saffman_mei\"\nfluid_acceleration = true");
+}
 
 }  // namespace
 }  // namespace turbid
