@@ -43,6 +43,8 @@ struct FlowParticles {
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
+  std::string lift = "none";              // lift law: "none", "saffman_mei"
+  bool fluid_acceleration = false;        // the water's Du/Dt in the added-mass and Tchen forces
   // The LES's unresolved velocity on the particles (coupling/sgs_dispersion.hpp): "none",
   // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.
   std::string sgs_dispersion = "none";
@@ -91,6 +93,9 @@ struct ParticleSystem {
   Field eps_p_end;
   Field grad_p[3];
   long floored_cells = 0;
+  // Lift and the fluid-acceleration force: the water's vorticity and Du/Dt at the cell centres,
+  // formed by start_particle_source.
+  FluidKinematics kinematics;
   Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
   // The water as the particles see it (couple_to_fluid), for the Langevin dispersion's update at
   // the end of each fluid step's DEM advance (finish_particle_source).
@@ -114,7 +119,8 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
 // Before the DEM advance of a fluid step: the particles' volume fraction (dense-bed drag; through
 // the transfer kernel), and clears the reaction fields (two-way coupling). Collective.
 // With the volume-filtered equations it also takes the water's pressure gradient (the kinematic
-// pressure p of the last step, with the body force) for the pressure-gradient force.
+// pressure p of the last step, with the body force) for the pressure-gradient force; with lift
+// or the fluid-acceleration force the water's vorticity and Du/Dt (ps.kinematics).
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p);
 // After it: advances the particles' Langevin sub-grid velocity over the step (sgs_dispersion =
 // "langevin"); hands the reaction gathered in ghost nodes to their owners (reverse_halo_sum),

@@ -20,8 +20,9 @@ namespace turbid {
 
 namespace {
 
-// 3: with the fluid arrays; 4: with the particles' sub-grid velocity; 5: with the mass per size bin
-constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '5'};
+// 3: with the fluid arrays; 4: with the particles' sub-grid velocity; 5: with the mass per size
+// bin; 6: with the coupled forces
+constexpr char kDemMagic[8] = {'T', 'U', 'R', 'B', 'D', 'E', 'M', '6'};
 
 bool nonzero(const Vec3& v) { return v.x != 0 || v.y != 0 || v.z != 0; }
 
@@ -70,6 +71,7 @@ void DemSystem::write_state(std::ostream& o) const {
   w.put_vec(fluid_.accel);
   w.put_vec(fluid_.rate);
   w.put_vec(fluid_.inertia);
+  w.put_vec(fluid_.coupled);
   // The open contacts of the locals, seen from each of them (a pair of locals twice).
   std::vector<ContactRecord> rec;
   if (lists_valid_) {
@@ -188,6 +190,7 @@ void DemSystem::read_state(const std::vector<std::string>& files) {
     in.read_into(fluid.accel);
     in.read_into(fluid.rate);
     in.read_into(fluid.inertia);
+    in.read_into(fluid.coupled);
     std::vector<ContactRecord> rec;
     in.read_into(rec);
     for (size_t i = 0; i < n_total; ++i) r_max_ = std::max(r_max_, q.radius[i]);

@@ -35,14 +35,7 @@ length = [0.004, 0.02, 0.004]
 [grid]
 cells = [4, 16, 4]
 stretching = "tanh_bottom"
-[fluid]
-viscosity = 1.0e-6
-density = 998.2
-[time]
-end = 1.0
-[les]
-model = "none"
-[initial]
+)" + testing::kLaminarWater + R"([initial]
 velocity = [)" + std::to_string(u0) + R"(, 0.0, 0.0]
 [boundary]
 x_lo = { type = "periodic" }
@@ -83,18 +76,10 @@ TEST(ParticleFluid, InterpolationIsExactForLinearFields) {
   auto sim = testing::make_sim(settling_case("stokes", 0.0), MPI_COMM_SELF);
   const Grid& g = sim->grid;
   auto lin = [](double x, double y, double z, double a) { return a + 2.0 * x - 3.0 * y + 0.5 * z; };
-  for (int k = -g.ng; k < g.nz + g.ng; ++k)
-    for (int j = -g.ng; j < g.ny + g.ng; ++j)
-      for (int i = -g.ng; i < g.nx + g.ng; ++i) {
-        const double xc = (i + 0.5) * g.dx, xf = (i + 1) * g.dx, zc = (k + 0.5) * g.dz, zf = (k + 1) * g.dz;
-        const double yc = g.yc[j];
-        // v(j) sits at yf[j + 1]; beyond the faces array continue with the ghost cells' heights
-        const double yf = j + 1 <= g.ny ? (j + 1 >= 0 ? g.yf[size_t(j + 1)] : -g.yf[size_t(-(j + 1))])
-                                        : 2 * g.ly - g.yf[size_t(2 * g.ny - (j + 1))];
-        sim->st.u(i, j, k) = lin(xf, yc, zc, 1.0);
-        sim->st.v(i, j, k) = lin(xc, yf, zc, 2.0);
-        sim->st.w(i, j, k) = lin(xc, yc, zf, 3.0);
-      }
+  testing::set_velocity_all_nodes(
+      *sim, [&](double x, double y, double z) { return lin(x, y, z, 1.0); },
+      [&](double x, double y, double z) { return lin(x, y, z, 2.0); },
+      [&](double x, double y, double z) { return lin(x, y, z, 3.0); });
   FluidAtParticles f;
   f.grid = &g;
   f.decomp = &sim->decomp;
@@ -216,10 +201,13 @@ namespace {
 // most of it to the water. In every step, the force the water receives (its momentum source) and
 // the particles' change of momentum add to zero in x, y and z to 1e-12 of that momentum.
 // With "four_way" the particles also collide (contacts conserve momentum too); with "two_way"
-// they do not touch each other (no particle contact in the whole run). With a transfer kernel
-// 3 cells wide (kernel_width: the reaction smoothed by the diffusion filter, across the periodic
-// faces and against the walls) the force the water receives is still what the particles lose.
-void conserves_momentum(const std::string& coupling, const std::string& kernel = "") {
+// they do not touch each other (no particle contact in the whole run). `keys` go into
+// [particles]: with a transfer kernel 3 cells wide (kernel_width: the reaction smoothed by the
+// diffusion filter, across the periodic faces and against the walls) the force the water
+// receives is still what the particles lose; with the lift and the water's acceleration the water
+// takes their reaction too: the total stays to round-off while the lift acts (its largest
+// acceleration on a particle is printed and must be more than 1e-3 of the drag's).
+void conserves_momentum(const std::string& coupling, const std::string& keys = "") {
   std::string text = R"(
 [domain]
 length = [0.02, 0.02, 0.02]
@@ -257,8 +245,7 @@ velocity = [-0.1, -0.05, -0.05]
 count = 150
 diameter = 0.6e-3
 )";
-  text.replace(text.find("COUPLING"), 8, coupling);
-  if (!kernel.empty()) text.replace(text.find("[[particles.materials]]"), 0, kernel + "\n");
+  text.replace(text.find("\"COUPLING\""), 10, "\"" + coupling + "\"\n" + keys);
   auto sim = testing::make_coupled_sim(text, MPI_COMM_SELF);
   const Config& c = sim->cfg;
   DemSystem& dem = *sim->particles->dem;
@@ -297,7 +284,7 @@ diameter = 0.6e-3
   };
   const auto x0 = momentum(0), z0 = momentum(2);
   const double dt = 2e-3;
-  double ex = 0, ez = 0, exchange = 0;
+  double ex = 0, ez = 0, exchange = 0, coupled_max = 0, drag_max = 0;
   long wall_touches = 0;
   for (int n = 0; n < 40; ++n) {
     const Vec3 p0 = particle_momentum();
@@ -309,13 +296,20 @@ diameter = 0.6e-3
     const auto x1 = momentum(0), z1 = momentum(2);
     ex = std::max(ex, std::abs(x1[0] + x1[1] - x0[0] - x0[1]) / x0[1]);
     ez = std::max(ez, std::abs(z1[0] + z1[1] - z0[0] - z0[1]) / z0[1]);
+    const FluidRelaxation& r = dem.fluid();
+    const ParticleStore& p = dem.particles();
+    for (size_t i = 0; i < r.coupled.size(); ++i) coupled_max = std::max(coupled_max, norm(r.coupled[i]));
+    for (size_t i = 0; i < p.n_local; ++i) drag_max = std::max(drag_max, r.rate[i] * norm(r.u_fluid[i] - p.vel[i]));
   }
   exchange /= x0[1];
   const auto x1 = momentum(0);
   std::printf("%s%s: x momentum handed to the water %.1f %%, largest error of the total %.2e (x), %.2e (z), of the "
-              "exchange %.2e, %ld contacts\n",
-              coupling.c_str(), kernel.empty() ? "" : (", " + kernel).c_str(), 100 * x1[0] / x0[1], ex, ez, exchange,
-              touches);
+              "exchange %.2e, %ld contacts; largest lift and fluid-acceleration force %.3g m/s2 (drag %.3g m/s2)\n",
+              coupling.c_str(), keys.empty() ? "" : (", " + keys).c_str(), 100 * x1[0] / x0[1], ex, ez, exchange,
+              touches, coupled_max, drag_max);
+  if (keys.find("lift") != std::string::npos) {
+    EXPECT_GT(coupled_max, 1e-3 * drag_max);
+  }
   EXPECT_GT(x1[0] / x0[1], 0.3);  // a real exchange
   EXPECT_LT(ex, 1e-12);
   EXPECT_LT(ez, 1e-12);
@@ -330,6 +324,9 @@ diameter = 0.6e-3
 TEST(ParticleFluid, TwoWayCouplingConservesMomentum) { conserves_momentum("two_way"); }
 TEST(ParticleFluid, FourWayCouplingConservesMomentum) { conserves_momentum("four_way"); }
 TEST(ParticleFluid, MomentumIsConservedThroughAWideKernel) { conserves_momentum("four_way", "kernel_width = 5e-3"); }
+TEST(ParticleFluid, LiftAndFluidAccelerationConserveMomentum) {
+  conserves_momentum("four_way", "lift = \"saffman_mei\"\nfluid_acceleration = true");
+}
 
 }  // namespace
 }  // namespace turbid
@@ -379,7 +376,7 @@ TEST(ParticleFluid, DenseDragReadsTheVolumeFraction) {
   ParticleStore at_rest = p;
   at_rest.vel[0] = {};
   f.added_mass = 0.0;
-  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}, {}};
+  FluidRelaxation r{std::vector<Vec3>(1), std::vector<Vec3>(1), std::vector<double>(1), {}, {}, {}};
   fluid_relaxation(f, at_rest, r);
   // Re = 0, eps = 0.6: f = 150 * 0.4 / (18 * 0.6)
   const double want = 18 * f.mu * 5.555555555555556 / (kRhoP * kD * kD);
