@@ -108,6 +108,20 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.lift = d.choice("lift", "none", {"none", "saffman_mei"});
   fp.fluid_acceleration = d.boolean("fluid_acceleration", false);
+  fp.bed_drag = d.choice("bed_drag", "free", {"free", "plug"});
+  if (fp.bed_drag == "plug") {
+    if (fp.coupling == "none") d.fail("bed_drag", "is \"plug\", but coupling = \"none\": the plug force is the water's");
+    // The particle-free flow's hydraulic diameter by default from the channel's cross-section
+    // normal to x and its no-slip walls, 4 A / P.
+    double wetted = 0.0;
+    for (int f = 2; f < 6; ++f)
+      if (c.faces[f].type == FaceType::Wall) wetted += f < 4 ? c.lz : c.ly;
+    if (wetted > 0) fp.plug.hydraulic_diameter = d.real("plug_hydraulic_diameter", 4 * c.ly * c.lz / wetted, Range::positive());
+    else if (!d.has("plug_hydraulic_diameter"))
+      d.fail("bed_drag", "is \"plug\" in a domain without no-slip walls across x: give plug_hydraulic_diameter [m]");
+    else fp.plug.hydraulic_diameter = d.real("plug_hydraulic_diameter", 1.0, Range::positive());
+    fp.plug.voidage = d.real("plug_voidage", 0.4, Range{0.0, 1.0, false, false});
+  }
   if (const toml::node* n = d.raw().get("sgs_dispersion"); n && n->is_boolean())
     d.fail("sgs_dispersion", std::string("is ") + (n->value_or(false) ? "true" : "false") +
                                  ", and takes \"none\", \"white\" (a new draw each fluid step: what true was) or "
@@ -129,7 +143,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.dem.t_end = c.t_end;
   fp.body_force = {c.body_force[0], c.body_force[1], c.body_force[2]};
   // Injectors at an inflow patch (mode = "inflow", face = "x_lo", ...): a patch injector over the
-  // face's inflow patch, a hair inside the domain, moving into it at the patch's inflow speed.
+  // face's inflow patch, a hair inside the domain, moving into it at the patch's inflow speed
+  // (each particle's centre then goes one radius further in: InjectorSpec::inset).
   if (d.has("injection"))
     for (TableReader& t : d.tables("injection")) {
       const toml::node* mode = t.raw().get("mode");
@@ -303,7 +318,20 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
       deposit_reaction(f, p, impulse, sys->su, sys->sv, sys->sw);
     };
   }
-  ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
+  if (ps.setup.bed_drag == "plug") {
+    // Particles in the bed take the plug force instead of the drag (contacts from the force
+    // evaluation that precedes the hook).
+    const DemSystem* dem = ps.dem.get();
+    const PlugModel plug = ps.setup.plug;
+    ps.dem->set_fluid(
+        [f, dem, plug](const ParticleStore& p, FluidRelaxation& r) {
+          fluid_relaxation(f, p, r);
+          apply_plug_model(plug, f.rho, f.mu / f.rho, dem->in_contact(), p, r);
+        },
+        reaction);
+  } else {
+    ps.dem->set_fluid([f](const ParticleStore& p, FluidRelaxation& r) { fluid_relaxation(f, p, r); }, reaction);
+  }
   ps.fluid = f;
 }
 

@@ -24,6 +24,7 @@
 
 #include "core/config.hpp"
 #include "core/grid.hpp"
+#include "coupling/plug_model.hpp"
 #include "coupling/fluid_forces.hpp"
 #include "flow/projection.hpp"
 #include "flow/state.hpp"
@@ -44,6 +45,10 @@ struct FlowParticles {
   std::string drag = "schiller_naumann";  // drag law of the coupling (coupling/fluid_forces.hpp)
   double added_mass = 0.5;                // added-mass coefficient C_A of the coupling
   std::string lift = "none";              // lift law: "none", "saffman_mei"
+  // The fluid force on particles in the bed (touching a wall or another particle): "free" (the
+  // drag law, as in suspension) or "plug" (the seed paper's plug model, coupling/plug_model.hpp).
+  std::string bed_drag = "free";
+  PlugModel plug;
   bool fluid_acceleration = false;        // the water's Du/Dt in the added-mass and Tchen forces
   // The LES's unresolved velocity on the particles (coupling/sgs_dispersion.hpp): "none",
   // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.

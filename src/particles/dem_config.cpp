@@ -127,6 +127,7 @@ void read_dem_models(TableReader& d, DemCase& c) {
     if (mode == "region" && flat > 0) t.fail("max", "a region needs a positive extent in x, y and z (use mode = \"patch\" for a surface)");
     if (mode != "region" && flat != 1) t.fail("max", "a patch needs exactly one direction with min == max");
     j.velocity = vec3(t.reals("velocity", {0, 0, 0}, 3));
+    j.inset = mode == "inflow";
     const std::string mat = t.text("material", s.materials.front().name);
     auto it = std::find_if(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == mat; });
     if (it == s.materials.end()) t.fail("material", "no material named \"" + mat + "\" in [[particles.materials]]");

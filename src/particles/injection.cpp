@@ -30,6 +30,7 @@ Vec3 Injector::random_position(double r) {
     const double a = spec_.lo[k], b = spec_.hi[k];
     if (b - a > 2 * r) x[k] = rng_.uniform(a + r, b - r);
     else x[k] = 0.5 * (a + b);
+    if (spec_.inset && a == b) x[k] += spec_.velocity[k] < 0 ? -r : r;
   }
   return x;
 }

@@ -35,6 +35,9 @@ struct InjectorSpec {
   double density = 2650;    // of the material (filled by the config)
   double parcel = 1;        // real particles per computational particle
   double parcel_diameter = 0;  // > 0: equal parcels of this diameter (N = (D / d)^3 each)
+  // A patch on a domain face (an inflow): each particle's centre one radius inside it, along the
+  // velocity, so that it does not start overlapping the face.
+  bool inset = false;
   long count = 0;           // > 0: insert this many once at `start`
   double number_rate = 0;   // particles per second (computational particles)
   double mass_rate = 0;     // kg/s (real mass)

@@ -186,6 +186,30 @@ TEST(DemSetup, EqualParcelsKeepTheNumberDistribution) {
   EXPECT_NEAR(n * parcel, 0.01 * 0.11, parcel);
 }
 
+// An inflow injector (a patch on a face, inset) puts each centre one radius inside the face, along
+// the velocity, so that no particle starts overlapping the face; a plain patch keeps the centres on
+// the patch.
+TEST(DemSetup, InflowParticlesStartClearOfTheFace) {
+  for (bool inset : {true, false})
+    for (double dir : {1.0, -1.0}) {
+      InjectorSpec j;
+      const double x0 = dir > 0 ? 1e-9 : 0.1 - 1e-9;
+      j.lo = {x0, 0.0, 0.0};
+      j.hi = {x0, 0.03, 0.05};
+      j.velocity = {0.11 * dir, 0, 0};
+      j.inset = inset;
+      j.size = UniformSize{1e-3, 2e-3};
+      Injector inj(j);
+      for (int k = 0; k < 20; ++k) {
+        const double r = 0.5e-3 + 0.5e-3 * k / 20.0;
+        const Vec3 x = inj.random_position(r);
+        EXPECT_DOUBLE_EQ(x.x, inset ? x0 + dir * r : x0);
+        EXPECT_GE(x.y, r);
+        EXPECT_LE(x.z, 0.05 - r);
+      }
+    }
+}
+
 // The particle budget per size bin: a stream of equal parcels (two bins) through a box with an
 // open floor: the mass injected per bin is what stays plus what left, to round-off, and what
 // left is counted in the bin of the real diameter; particles resting on a wall are in contact,
