@@ -108,6 +108,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.lift = d.choice("lift", "none", {"none", "saffman_mei"});
   fp.fluid_acceleration = d.boolean("fluid_acceleration", false);
+  s.fluid_every_step = d.choice("fluid_force_update", "dem_step", {"dem_step", "fluid_step"}) == "dem_step";
   fp.bed_drag = d.choice("bed_drag", "free", {"free", "plug"});
   if (fp.bed_drag == "plug") {
     if (fp.coupling == "none") d.fail("bed_drag", "is \"plug\", but coupling = \"none\": the plug force is the water's");

@@ -112,6 +112,7 @@ size_t DemSystem::insert(Injector& inj, const std::vector<Candidate>& cands) {
   }
   forces_valid_ = false;
   rebuild_due_ = true;
+  fluid_current_ = false;
   injected_ += static_cast<long>(accepted.size());
   if (!pending.empty()) {
     unplaced_ += static_cast<long>(pending.size());
@@ -204,6 +205,7 @@ void DemSystem::remove_escaped() {
 }
 
 void DemSystem::rebuild() {
+  fluid_current_ = false;  // the particles are renumbered
   if (lists_valid_) history_.take(p_, pairs_, wall_list_);
   lists_valid_ = false;
   p_.drop_ghosts();
@@ -256,7 +258,8 @@ void DemSystem::rebuild() {
 void DemSystem::forces(double dt, const ExternalForce& ext) {
   stats_ = compute_contact_forces(p_, pairs_, wall_list_, walls_, table_, dt);
   if (ext) ext(p_);
-  if (fluid_hook_) {
+  if (fluid_hook_ && (s_.fluid_every_step || !fluid_current_)) {
+    fluid_current_ = true;
     fluid_.u_fluid.assign(p_.n_local, Vec3{});
     fluid_.accel.assign(p_.n_local, Vec3{});
     fluid_.rate.assign(p_.n_local, 0.0);
@@ -421,6 +424,7 @@ void DemSystem::advance_steps(long n, double dt, const ExternalForce& ext) {
 void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
   const long n = std::max(1L, static_cast<long>(std::ceil(dt_outer / s_.dt - 1e-9)));
   const double h = dt_outer / static_cast<double>(n);
+  fluid_current_ = false;  // a new outer step: the water has moved on
   advance_steps(n, h, ext);
 }
 

@@ -48,6 +48,9 @@ struct DemSettings {
   std::vector<PlaneWall> patches;
   int px = 0, pz = 0;                    // process grid (0: automatic)
   bool particle_contacts = true;         // false: particles touch walls only, not each other
+  // true: the water's forces (DemSystem::set_fluid's hook) at every force evaluation; false: once
+  // per advance() (an outer, fluid step) and after each list build, held over the sub-steps.
+  bool fluid_every_step = true;
 };
 
 // What the fluid does to each local particle over the next kick (filled by the coupling, see
@@ -135,6 +138,7 @@ class DemSystem {
     fluid_hook_ = std::move(hook);
     reaction_hook_ = std::move(reaction);
     forces_valid_ = false;
+    fluid_current_ = false;
   }
   const FluidRelaxation& fluid() const { return fluid_; }
 
@@ -201,6 +205,7 @@ class DemSystem {
   std::vector<char> fixed_material_;  // per material: its particles are held in place
   bool has_fixed_ = false;
   bool lists_valid_ = false, forces_valid_ = false, rebuild_due_ = true;
+  bool fluid_current_ = false;  // fluid_ holds this outer step's forces (fluid_every_step = false)
 };
 
 }  // namespace turbid

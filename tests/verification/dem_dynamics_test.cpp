@@ -174,6 +174,34 @@ TEST(DemDynamics, RollingResistanceStopsARollingSphere) {
   }
 }
 
+// The water's forces held over an outer step (fluid_every_step = false): the hook runs once per
+// advance() of 10 sub-steps (and again after a list build), not at every sub-step, and a sphere
+// relaxing towards a still fluid under gravity reaches the same terminal velocity, g / rate, to
+// round-off (the kick integrates the held relaxation exactly).
+TEST(DemDynamics, FluidForcesHeldOverAnOuterStep) {
+  for (bool every : {true, false}) {
+    DemSettings s = free_space(0.1);
+    s.gravity = {0, -9.81, 0};
+    s.dt = 1e-4;
+    s.fluid_every_step = every;
+    DemSystem dem(MPI_COMM_SELF, s);
+    dem.add_particle(1e-4, 0, {0, 0.05, 0}, {0, 0, 0});
+    long calls = 0;
+    const double rate = 200.0;  // 1/s
+    dem.set_fluid([&](const ParticleStore& p, FluidRelaxation& r) {
+      ++calls;
+      for (size_t i = 0; i < p.n_local; ++i) r.rate[i] = rate;
+    });
+    dem.initialize();
+    calls = 0;
+    for (int n = 0; n < 200; ++n) dem.advance(1e-3);  // 10 sub-steps each
+    const long rebuilds = dem.totals().rebuilds;
+    if (every) EXPECT_EQ(calls, 2000);
+    else EXPECT_LE(calls, 200 + rebuilds);
+    EXPECT_NEAR(dem.particles().vel[0].y, -9.81 / rate, 1e-12);
+  }
+}
+
 // A wall patch is a bounded plate: a sphere dropped from 1 cm on it rebounds to e^2 of the
 // height (e = 0.5; 2 % on e: gravity acts during the 1e-4 s contact), a sphere dropped beside
 // it falls past (reaches y < 0).
