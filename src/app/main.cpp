@@ -22,6 +22,7 @@
 #include "core/config_reader.hpp"
 #include "core/fp_mode.hpp"
 #include "io/checkpoint.hpp"
+#include "io/collective.hpp"
 #include "io/run_dir.hpp"
 
 namespace {
@@ -159,6 +160,9 @@ int main(int argc, char** argv) {
                                                        : "--restart " + opt.restart;
     if (rank == 0) std::fprintf(stderr, "error: %s: %s\n", where.c_str(), e.what());
     status = 2;
+  } catch (const turbid::IoError& e) {  // every rank has it: said once
+    if (rank == 0) std::fprintf(stderr, "error: %s\n", e.what());
+    status = 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error (rank %d): %s\n", rank, e.what());
     status = 1;

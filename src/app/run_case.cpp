@@ -27,6 +27,7 @@
 #include "diagnostics/sediment_diagnostics.hpp"
 #include "flow/outflow.hpp"
 #include "io/checkpoint.hpp"
+#include "io/collective.hpp"
 #include "io/timeseries.hpp"
 #include "io/vtk.hpp"
 #include "parallel/decomp.hpp"
@@ -59,16 +60,6 @@ int smooth_length_near(int n) {
 // The one piece of file-scope state: a signal handler can only talk through a sig_atomic_t.
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int s) { g_signal = s; }
-
-// The root's s on every rank (the others' s may hold anything: their own error message).
-std::string broadcast_string(const std::string& s, MPI_Comm comm, int root) {
-  int rank = 0, n = int(s.size());
-  MPI_Comm_rank(comm, &rank);
-  MPI_Bcast(&n, 1, MPI_INT, root, comm);
-  std::string out = rank == root ? s : std::string(n, '\0');
-  MPI_Bcast(out.data(), n, MPI_CHAR, root, comm);
-  return out;
-}
 
 // A velocity scale for the first time step and the blow-up limit: inflow speed, buoyancy speed
 // sqrt(g R c H) of every scalar, initial velocity and noise.
@@ -133,19 +124,19 @@ std::string sample_tag(double t) {
 
 
 // Picks and creates the run folder on rank 0 (prepare_run_dir) and claims it for this run (lock);
-// everyone learns it, or the error.
+// everyone learns it, or the error: a folder taken or in use is bad input (exit 2), one that
+// cannot be created or written a failure (exit 1, with the system's reason).
 std::string open_run_dir(const RunOptions& o, MPI_Comm comm, int rank, RunLock& lock) {
-  std::string dir, error;
-  if (rank == 0) {
+  std::string dir;
+  on_every_rank(comm, [&] {
+    if (rank != 0) return;
     try {
       dir = prepare_run_dir(o);
-      lock.claim(dir);
-    } catch (const std::exception& e) {
-      error = e.what();
+    } catch (const fs::filesystem_error& e) {
+      throw std::runtime_error("cannot create the output folder " + e.path1().string() + ": " + e.code().message());
     }
-  }
-  error = broadcast_string(error, comm, 0);
-  if (!error.empty()) throw ConfigError(error);
+    lock.claim(dir);
+  });
   return broadcast_string(dir, comm, 0);
 }
 
@@ -316,7 +307,9 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   std::string resolved = dir + "/config.resolved.toml";
   for (int part = 2; restarted && fs::exists(resolved); ++part)
     resolved = dir + "/config.resolved.part" + std::to_string(part) + ".toml";
-  if (rank == 0) write_file_atomic(resolved, to_toml_string(doc));
+  on_every_rank(comm, [&] {
+    if (rank == 0) write_file_atomic(resolved, to_toml_string(doc));
+  });
   // run.log: what the terminal shows (also under -q), appended to by each restart.
   std::string command_line;
   for (const std::string& w : opt.command_line) {
@@ -409,7 +402,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     for (const char* q : {"fluid_fraction", "superficial_velocity_x", "superficial_velocity_y", "superficial_velocity_z",
                           "pressure_drop"})
       cols.push_back(q);
-  TimeSeries ts(dir + "/timeseries.csv", cols, rank == 0, restarted);
+  TimeSeries ts;  // rank 0 writes it; a failure there ends the run on every rank
+  on_every_rank(comm, [&] { ts = TimeSeries(dir + "/timeseries.csv", cols, rank == 0, restarted); });
   const int front_s = cfg.front_scalar.empty() ? -1 : cfg.scalar_index(cfg.front_scalar);
   const auto ref = scalar_reference(cfg);
   // Returns in, out, deposited, eroded and the deposit inventory of the bed (which must equal
@@ -504,7 +498,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
           }
       row.push_back(cfg.density * global_sum(sim.decomp, drop) / (x_up ? double(g.ny) * g.nz : double(g.nx) * g.nz));
     }
-    ts.row(row);
+    on_every_rank(comm, [&] { ts.row(row); });
   };
   SnapshotIndex snaps{prog.snapshot_files};
   std::unique_ptr<ParticleWriter> particle_writer;
@@ -775,7 +769,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   // Span-averaged side view of the front scalar for the plots.
   if (front_s >= 0) {
     const auto view = side_view(sim, front_s);
-    if (rank == 0) {
+    on_every_rank(comm, [&] {
+      if (rank != 0) return;
       std::ostringstream sv;
       sv << "# span-averaged " << cfg.front_scalar << " at t = " << sim.st.time << " s; rows: y cells (bottom first), "
          << "columns: x cells; x_centres then y_centres on the first two rows\n";
@@ -788,9 +783,11 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
         sv << "\n";
       }
       write_file_atomic(dir + "/side_view.csv", sv.str());
-    }
+    });
   }
-  if (rank == 0) write_file_atomic(dir + "/summary.json", js.str());
+  on_every_rank(comm, [&] {
+    if (rank == 0) write_file_atomic(dir + "/summary.json", js.str());
+  });
   const char* how = stop_reason == "stopped_max_steps" ? "stopped by time.max_steps" : stop_reason.c_str();
   if (fluid)
     log.info("%s at t = %.6g s after %ld steps in %.1f s (%.2f M cell-steps/s)\n", how, sim.st.time, steps, wall_s,

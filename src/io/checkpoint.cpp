@@ -3,6 +3,8 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <csignal>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <type_traits>
 
 #include "core/binary_io.hpp"
+#include "io/collective.hpp"
 
 namespace fs = std::filesystem;
 
@@ -62,19 +65,36 @@ auto fields_of(Sim& sim) {
   return f;
 }
 
-}  // namespace
+// The marker a checkpoint folder gets last, once every file in it is on disk: a folder without it
+// is incomplete (a crash while it was written or removed) and is never read.
+constexpr const char* kComplete = "/complete";
+bool complete(const std::string& dir) { return fs::exists(dir + kComplete); }
 
-void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std::string& run_dir) {
+// Fault injection for the tests of the rotation (tests/cli/checkpoint_faults.sh): with
+// TURBID_CRASH_IN_CHECKPOINT=N the process kills itself (SIGKILL, as a power cut would stop it)
+// at point N of write_checkpoint. Unset, nothing happens.
+void crash_point(int n) {
+  const char* e = std::getenv("TURBID_CRASH_IN_CHECKPOINT");
+  if (e && std::atoi(e) == n) std::raise(SIGKILL);
+}
+
+// The folder a restart reads: RUN/checkpoint when complete, else RUN/checkpoint.old when complete
+// (a crash between the two renames of the rotation), else (checkpoints written before the marker
+// existed) whichever of the two holds a rank file.
+std::string readable_checkpoint(const std::string& checkpoint_dir) {
+  const std::string old = checkpoint_dir + ".old";
+  if (complete(checkpoint_dir)) return checkpoint_dir;
+  if (complete(old)) return old;
+  if (!fs::exists(rank_file(checkpoint_dir, 0)) && fs::exists(rank_file(old, 0))) return old;
+  return checkpoint_dir;
+}
+
+void write_rank_files(const Simulation& sim, const RunProgress& prog, const std::string& tmp) {
   const Decomp& d = sim.decomp;
-  const std::string tmp = run_dir + "/checkpoint.tmp", final_dir = run_dir + "/checkpoint",
-                    old = run_dir + "/checkpoint.old";
-  if (d.rank == 0) {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-  }
-  MPI_Barrier(d.comm);
+  const std::string path = rank_file(tmp, d.rank);
   {
-    std::ofstream file(rank_file(tmp, d.rank), std::ios::binary);
+    std::ofstream file(path, std::ios::binary);
+    if (!file) throw std::runtime_error(os_error("cannot create checkpoint file " + path));
     BinaryWriter w{file};
     file.write(kMagic, sizeof kMagic);
     w.put(std::int32_t(sim.grid.nx));
@@ -117,30 +137,81 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
       w.put_str(name);
     }
     file.flush();
-    if (!file) throw std::runtime_error("cannot write checkpoint " + rank_file(tmp, d.rank));
+    if (!file) throw std::runtime_error(os_error("cannot write checkpoint file " + path));
   }
+  sync_file(path);
   if (sim.particles) {
-    std::ofstream pf(particle_file(tmp, d.rank), std::ios::binary);
-    sim.particles->dem->write_state(pf);
-    pf.flush();
-    if (!pf) throw std::runtime_error("cannot write checkpoint " + particle_file(tmp, d.rank));
+    const std::string ppath = particle_file(tmp, d.rank);
+    {
+      std::ofstream pf(ppath, std::ios::binary);
+      sim.particles->dem->write_state(pf);
+      pf.flush();
+      if (!pf) throw std::runtime_error(os_error("cannot write checkpoint file " + ppath));
+    }
+    sync_file(ppath);
   }
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.
-  fftw_export_wisdom_to_filename(wisdom_file(tmp, d.rank).c_str());
+  const std::string wisdom = wisdom_file(tmp, d.rank);
+  if (!fftw_export_wisdom_to_filename(wisdom.c_str())) throw std::runtime_error(os_error("cannot write " + wisdom));
+  sync_file(wisdom);
   if (d.rank == 0 && !prog.resolved_config.empty()) {
-    std::ofstream(tmp + "/case.toml") << prog.resolved_config;
-    std::ofstream(tmp + "/origin.txt") << prog.origin;
+    write_file_durable(tmp + "/case.toml", prog.resolved_config);
+    write_file_durable(tmp + "/origin.txt", prog.origin);
   }
-  MPI_Barrier(d.comm);
-  if (d.rank == 0) {
-    // Swap: the last good checkpoint survives as checkpoint.old until the new one is in place.
-    fs::remove_all(old);
-    if (fs::exists(final_dir)) fs::rename(final_dir, old);
+}
+
+}  // namespace
+
+void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std::string& run_dir) {
+  const Decomp& d = sim.decomp;
+  const std::string tmp = run_dir + "/checkpoint.tmp", final_dir = run_dir + "/checkpoint",
+                    old = run_dir + "/checkpoint.old";
+  on_every_rank(d.comm, [&] {
+    if (d.rank != 0) return;
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+  });
+  try {
+    on_every_rank(d.comm, [&] { write_rank_files(sim, prog, tmp); });
+  } catch (const std::exception&) {
+    // The previous checkpoint is untouched; the partial one goes (it may be what filled the disk).
+    std::error_code ec;
+    if (d.rank == 0) fs::remove_all(tmp, ec);
+    throw;
+  }
+  crash_point(0);
+  // Rotation, safe against a crash at any point: there is always a complete RUN/checkpoint or a
+  // complete RUN/checkpoint.old, and readable_checkpoint finds it; every step reaches the disk
+  // (fsync of the folder) before the next.
+  on_every_rank(d.comm, [&] {
+    if (d.rank != 0) return;
+    write_file_durable(tmp + kComplete, std::to_string(d.size) + " rank(s)\n");
+    sync_folder(tmp);
+    crash_point(1);
+    const bool current_good = complete(final_dir) || (fs::exists(rank_file(final_dir, 0)) && !complete(old));
+    if (current_good) {
+      // The current checkpoint becomes .old (an older .old, now superseded, goes first).
+      fs::remove_all(old);
+      fs::rename(final_dir, old);
+    } else {
+      // No good RUN/checkpoint (a crash left the good one as .old): keep .old, clear the rest.
+      fs::remove_all(final_dir);
+    }
+    sync_folder(run_dir);
+    crash_point(2);
     fs::rename(tmp, final_dir);
+    sync_folder(run_dir);
+    crash_point(3);
+    // .old loses its marker first, so a crash inside remove_all leaves a folder never read.
+    if (fs::exists(old + kComplete)) {
+      fs::remove(old + kComplete);
+      sync_folder(old);
+    }
+    crash_point(4);
     fs::remove_all(old);
-  }
-  MPI_Barrier(d.comm);
+    sync_folder(run_dir);
+  });
 }
 
 namespace {
@@ -247,8 +318,7 @@ AxisSource axis_source(int first, int local, int ng, int n, int parts, bool peri
 void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& checkpoint_dir) {
   const Decomp& d = sim.decomp;
   const Grid& g = sim.grid;
-  std::string dir = checkpoint_dir;
-  if (!fs::exists(rank_file(dir, 0)) && fs::exists(dir + ".old")) dir += ".old";
+  const std::string dir = readable_checkpoint(checkpoint_dir);
   auto fields = fields_of(sim);
   const RankFile head = read_rank_file(rank_file(dir, 0), g, fields.size(), true);
   if (head.ns != int(sim.st.c.size())) throw std::runtime_error("checkpoint has a different number of scalars");
@@ -363,9 +433,8 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
 }
 
 std::string checkpoint_case_file(const std::string& checkpoint_dir) {
-  for (const std::string& dir : {checkpoint_dir, checkpoint_dir + ".old"})
-    if (fs::exists(dir + "/case.toml")) return dir + "/case.toml";
-  return "";
+  const std::string dir = readable_checkpoint(checkpoint_dir);
+  return fs::exists(dir + "/case.toml") ? dir + "/case.toml" : "";
 }
 
 std::string checkpoint_origin(const std::string& checkpoint_dir, const std::string& key) {
@@ -378,8 +447,7 @@ std::string checkpoint_origin(const std::string& checkpoint_dir, const std::stri
 }
 
 bool import_fft_plans(const std::string& checkpoint_dir, int rank) {
-  std::string dir = checkpoint_dir;
-  if (!fs::exists(wisdom_file(dir, rank)) && fs::exists(dir + ".old")) dir += ".old";
+  const std::string dir = readable_checkpoint(checkpoint_dir);
   return fftw_import_wisdom_from_filename(wisdom_file(dir, rank).c_str()) != 0;
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // Checkpoint/restart. Each rank writes its whole state (fields with ghosts, budgets, deposit maps, outflow
 // values, counters, run progress) in binary to RUN/checkpoint.tmp/rank_NNNN.bin, and with
-// particles the DEM's state to particles_NNNN.bin (DemSystem::write_state); once all ranks
-// are done, rank 0 swaps the folder in place of RUN/checkpoint (the previous one is kept as
-// checkpoint.old until the swap is complete), so a crash mid-write never destroys the last good
-// checkpoint. Reading restores the state bit for bit on the same rank count and process grid; on
-// another one each rank lays out its block from the files whose blocks overlap it (ghosts
-// included) and the particles are re-distributed.
+// particles the DEM's state to particles_NNNN.bin (DemSystem::write_state), each file fsynced.
+// The ranks agree on success (io/collective.hpp): a write failing on any rank ends the run on
+// every rank (IoError with the system's reason) and leaves the previous checkpoint as it was.
+// Then rank 0 marks the folder complete (RUN/checkpoint.tmp/complete) and rotates it in:
+// checkpoint -> checkpoint.old, checkpoint.tmp -> checkpoint, checkpoint.old removed, each step
+// fsynced before the next, so that after a crash or power loss at any point a complete
+// checkpoint or checkpoint.old remains, and a restart reads it. Reading restores the state bit
+// for bit on the same rank count and process grid; on another one each rank lays out its block
+// from the files whose blocks overlap it (ghosts included) and the particles are re-distributed.
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,7 +46,7 @@ void write_checkpoint(const Simulation& sim, const RunProgress& prog, const std:
 // restart repeats the original arithmetic. Returns false when the checkpoint has none.
 bool import_fft_plans(const std::string& checkpoint_dir, int rank);
 
-// Reads a checkpoint folder (RUN/checkpoint, or RUN/checkpoint.old if a swap was interrupted).
+// Reads a checkpoint folder (RUN/checkpoint, or RUN/checkpoint.old if a rotation was interrupted).
 // Throws std::runtime_error with the reason if it does not fit this run (grid, ranks, scalars).
 void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& checkpoint_dir);
 

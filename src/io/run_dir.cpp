@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "core/config_reader.hpp"
+#include "io/collective.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,13 +39,10 @@ std::string prepare_run_dir(const RunOptions& opt) {
 
 void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
+  write_file_durable(tmp, text);
   fs::rename(tmp, path);
+  const fs::path folder = fs::path(path).parent_path();
+  sync_folder(folder.empty() ? "." : folder.string());
 }
 
 namespace {

@@ -41,7 +41,8 @@ class RunLock {
   std::string path_;
 };
 
-// Writes text to path atomically (temporary file + rename).
+// Writes text to path atomically (temporary file + rename), on disk when it returns (fsync of the
+// file and its folder); throws std::runtime_error with the system's reason.
 void write_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace turbid

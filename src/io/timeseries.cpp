@@ -5,17 +5,20 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/collective.hpp"
+
 namespace turbid {
 
 TimeSeries::TimeSeries(const std::string& path, std::vector<std::string> columns, bool is_root, bool append)
     : ncol_(columns.size()) {
   if (!is_root) return;
   f_ = std::fopen(path.c_str(), append ? "a" : "w");
-  if (!f_) throw std::runtime_error("cannot open " + path);
+  if (!f_) throw std::runtime_error(os_error("cannot open " + path));
+  path_ = path;
   if (!append) {
     for (size_t i = 0; i < columns.size(); ++i) std::fprintf(f_, "%s%s", i ? "," : "", columns[i].c_str());
     std::fprintf(f_, "\n");
-    std::fflush(f_);
+    if (std::fflush(f_) != 0) throw std::runtime_error(os_error("cannot write " + path));
   }
 }
 
@@ -23,12 +26,13 @@ TimeSeries::~TimeSeries() {
   if (f_) std::fclose(f_);
 }
 
-TimeSeries::TimeSeries(TimeSeries&& o) noexcept : f_(o.f_), ncol_(o.ncol_) { o.f_ = nullptr; }
+TimeSeries::TimeSeries(TimeSeries&& o) noexcept : f_(o.f_), ncol_(o.ncol_), path_(std::move(o.path_)) { o.f_ = nullptr; }
 TimeSeries& TimeSeries::operator=(TimeSeries&& o) noexcept {
   if (this != &o) {
     if (f_) std::fclose(f_);
     f_ = o.f_;
     ncol_ = o.ncol_;
+    path_ = std::move(o.path_);
     o.f_ = nullptr;
   }
   return *this;
@@ -38,7 +42,7 @@ void TimeSeries::row(const std::vector<double>& values) {
   if (!f_) return;
   for (size_t i = 0; i < values.size(); ++i) std::fprintf(f_, "%s%.10g", i ? "," : "", values[i]);
   std::fprintf(f_, "\n");
-  std::fflush(f_);
+  if (std::fflush(f_) != 0 || std::ferror(f_)) throw std::runtime_error(os_error("cannot write " + path_));
 }
 
 std::string json_string(const std::string& s) {

@@ -22,6 +22,7 @@ class TimeSeries {
  private:
   std::FILE* f_ = nullptr;
   size_t ncol_ = 0;
+  std::string path_;  // for the messages
 };
 
 // A number as JSON text with `precision` significant digits; NaN and infinities (a run that blew

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "coupling/fluid_forces.hpp"
+#include "io/collective.hpp"
 #include "io/run_dir.hpp"
 
 namespace turbid {
@@ -33,8 +34,9 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
   const FlowState& st = sim.st;
   const int nx = d.nxl, ny = g.ny, nz = d.nzl;
   const std::string fdir = dir + "/fields";
-  if (d.rank == 0) std::filesystem::create_directories(fdir);
-  MPI_Barrier(d.comm);
+  on_every_rank(d.comm, [&] {
+    if (d.rank == 0) std::filesystem::create_directories(fdir);
+  });
 
   std::vector<Array> arrays;
   const std::size_t ncell = std::size_t(nx) * ny * nz;
@@ -103,8 +105,9 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
     offset += sized(c->size());
   }
   head << "</Coordinates>\n</Piece>\n</RectilinearGrid>\n<AppendedData encoding=\"raw\">\n_";
-  {
-    std::ofstream f(fdir + "/" + piece_name(n, d.rank), std::ios::binary);
+  on_every_rank(d.comm, [&] {
+    const std::string piece = fdir + "/" + piece_name(n, d.rank);
+    std::ofstream f(piece, std::ios::binary);
     const std::string h = head.str();
     f.write(h.data(), std::streamsize(h.size()));
     auto put = [&](const std::vector<float>& v) {
@@ -117,12 +120,15 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
     put(ys);
     put(zs);
     f << "\n</AppendedData>\n</VTKFile>\n";
-  }
+    f.flush();
+    if (!f) throw std::runtime_error(os_error("cannot write snapshot " + piece));
+  });
   // Piece extents of all ranks, for the .pvtr.
   int mine[6] = {d.i0, d.i0 + nx, 0, ny, d.k0, d.k0 + nz};
   std::vector<int> all(6 * d.size);
   MPI_Gather(mine, 6, MPI_INT, all.data(), 6, MPI_INT, 0, d.comm);
-  if (d.rank == 0) {
+  on_every_rank(d.comm, [&] {
+    if (d.rank != 0) return;
     char name[64];
     std::snprintf(name, sizeof name, "snap_%05d.pvtr", n);
     std::ostringstream p;
@@ -148,8 +154,7 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
       pvd << "<DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << file << "\"/>\n";
     pvd << "</Collection>\n</VTKFile>\n";
     write_file_atomic(dir + "/fields.pvd", pvd.str());
-  }
-  MPI_Barrier(d.comm);
+  });
 }
 
 }  // namespace turbid
