@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/memory_check.hpp"
 #include "app/run_case.hpp"
 #include "core/config.hpp"
 #include "coupling/particles_setup.hpp"
@@ -82,8 +84,15 @@ int check(const turbid::RunOptions& opt, int rank) {
   // A given process grid fixes the rank count: check it for that many ranks.
   const int ranks = c.px * c.pz;
   if (ranks > 0) turbid::check_process_grid(c, ranks, particles ? &*particles : nullptr);
+  // The memory of the run on this machine, all its ranks here (one unless grid.ranks says).
+  const int run_ranks = std::max(ranks, 1);
+  turbid::check_memory(c, particles ? &*particles : nullptr, run_ranks, run_ranks);
   if (rank == 0) {
+    for (const std::string& w : c.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::cout << "# " << opt.case_path << ": valid\n";
+    std::cout << "# memory: about "
+              << turbid::format_bytes(turbid::estimated_bytes_per_rank(c, run_ranks, particles ? &*particles : nullptr))
+              << " per rank on " << run_ranks << " rank(s)\n";
     if (ranks > 0)
       std::cout << "# grid.ranks = [" << c.px << ", " << c.pz << "]: run it on " << ranks << " rank(s) (mpiexec -n "
                 << ranks << ")\n";

@@ -2,6 +2,7 @@
 // start or restart, the time loop with diagnostics, snapshots, checkpoints, progress, signal and
 // blow-up handling, and the summary.
 #include "app/run_case.hpp"
+#include "app/memory_check.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -163,7 +164,7 @@ std::string restart_command(const RunOptions& opt, const std::string& program, i
 // Keys a restart may change freely: how long and how the run is stepped, output and diagnostics,
 // the process grid (a checkpoint that does not fit it is refused on its own).
 bool restart_may_change(const std::string& key) {
-  for (const char* free : {"time.", "output.", "diagnostics.", "grid.ranks", "grid.sweep_cache_kib"})
+  for (const char* free : {"time.", "output.", "diagnostics.", "grid.ranks", "grid.sweep_cache_kib", "grid.check_memory"})
     if (key.rfind(free, 0) == 0) return true;
   return false;
 }
@@ -231,6 +232,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   std::optional<FlowParticles> particle_case;
   if (cfg.particles) particle_case = read_flow_particles(doc, cfg);
   check_process_grid(cfg, size_of(comm), particle_case ? &*particle_case : nullptr);
+  check_memory(cfg, particle_case ? &*particle_case : nullptr, comm);
   const bool restarted = !opt.restart.empty();
   if (restarted) check_restart_changes(doc, opt, log);
   RunOptions out_opt = opt;
@@ -326,6 +328,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   if (log.file)
     std::fprintf(log.file.get(), "# %s: turbid %s (revision %s), %d rank(s): %s\n", start_utc, TURBID_VERSION,
                  TURBID_GIT_REVISION, size_of(comm), command_line.c_str());
+  for (const std::string& w : cfg.warnings) log.warn("%s\n", w.c_str());
   const Grid& g = sim.grid;
   const bool fluid = cfg.solve_fluid;
   if (fluid)

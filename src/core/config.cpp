@@ -1,5 +1,6 @@
 #include "core/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -87,6 +88,19 @@ void parse_scalars(TableReader& root, Config& c) {
       if (sc.settling_law == "stokes") sc.settling_velocity = settling_velocity(Stokes{}, gp, fluid);
       else if (sc.settling_law == "schiller_naumann") sc.settling_velocity = settling_velocity(SchillerNaumann{}, gp, fluid);
       else sc.settling_velocity = settling_velocity(FergusonChurch{sc.ferguson_church_c1, sc.ferguson_church_c2}, gp, fluid);
+    }
+    // A law outside its range (Stokes at d = 1 m would give 9e5 m/s): accepted, with a warning
+    // giving the particle Reynolds number Re_p = w_s d / nu (settling_law_range, settling.hpp).
+    if (const std::string range = settling_law_range(sc.settling_law, sc.settling_velocity * sc.diameter / c.nu);
+        !range.empty()) {
+      std::string alt;
+      if (sc.settling_law == "stokes")
+        alt = " (Schiller-Naumann gives " + format_number(settling_velocity(SchillerNaumann{}, gp, fluid)) +
+              " m/s: settling_law = \"schiller_naumann\")";
+      c.warnings.push_back("key '" + s.key_path("diameter") + "': " + format_number(sc.diameter) + " m settles at " +
+                           format_number(sc.settling_velocity) + " m/s by settling_law = \"" + sc.settling_law +
+                           "\", at a particle Reynolds number of " +
+                           format_number(sc.settling_velocity * sc.diameter / c.nu) + ", " + range + alt);
     }
     sc.excess_density_ratio =
         s.real("excess_density_ratio", grain ? submerged_specific_gravity(gp, fluid) : 0.0, Range::any());
@@ -270,6 +284,7 @@ Config parse_config(toml::table& doc) {
     c.px = int(p[0]);
     c.pz = int(p[1]);
     c.sweep_cache_kib = g.real("sweep_cache_kib", 4096.0, Range::positive());
+    c.check_memory = g.boolean("check_memory", true);
     g.finish();
   }
   {
@@ -325,6 +340,14 @@ Config parse_config(toml::table& doc) {
       c.sample_times = d.reals("sample_times", {}, 0, Range::nonnegative());
       for (size_t q = 1; q < c.sample_times.size(); ++q)
         if (!(c.sample_times[q - 1] < c.sample_times[q])) d.fail("sample_times", "times must increase strictly");
+      // Kept (a restart with a later time.end writes them), with a warning: a shortened case
+      // (--set time.end) leaves its later samples out.
+      const auto late = std::find_if(c.sample_times.begin(), c.sample_times.end(), [&](double t) { return t > c.t_end; });
+      if (late != c.sample_times.end())
+        c.warnings.push_back("key '" + d.key_path("sample_times") + "': " +
+                             std::to_string(c.sample_times.end() - late) + " sample time(s) from " +
+                             format_number(*late) + " s on are after time.end = " + format_number(c.t_end) +
+                             " s: this run does not write them (the final sample is written at time.end)");
     }
     // The particles' budget and deposit per size bin (edges of the real diameter).
     if (d.has("particle_bins")) {

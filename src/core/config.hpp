@@ -71,6 +71,7 @@ struct Config {
   std::vector<double> y_faces;  // explicit faces (stretching = "faces")
   int px = 0, pz = 0;           // process grid (0: automatic)
   double sweep_cache_kib = 4096.0;  // cache budget of the scalar sweeps (StageSweeps)
+  bool check_memory = true;  // refuse a run whose estimated memory exceeds the node's available memory
   // [fluid]
   double nu = 1e-6;
   double density = 998.2;
@@ -112,6 +113,9 @@ struct Config {
   bool plots = true;
   // [particles]: Lagrangian particles in the flow (read and validated by coupling/particles_setup)
   bool particles = false;
+  // Accepted but doubtful settings, each naming its key (a settling law outside its range, sample
+  // times after time.end): the run and `turbid check` print them as warnings.
+  std::vector<std::string> warnings;
 
   bool periodic(int axis) const { return faces[2 * axis].type == FaceType::Periodic; }
   int scalar_index(const std::string& name) const;

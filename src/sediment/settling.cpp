@@ -39,6 +39,12 @@ double SchillerNaumann::terminal_reynolds(double archimedes) {
   return re;
 }
 
+std::string settling_law_range(const std::string& law, double re_p) {
+  if (law == "stokes" && re_p > 1.0) return "beyond the Stokes law's range Re_p < 1";
+  if (law == "schiller_naumann" && re_p > 2e5) return "beyond the drag crisis (the law holds to Re_p = 2e5)";
+  return "";
+}
+
 double settling_velocity(const SettlingLaw& law, const GrainProperties& grain, const FluidProperties& fluid) {
   return std::visit([&](const auto& l) { return l.terminal_velocity(grain, fluid); }, law);
 }

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 #include <variant>
 
 namespace turbid {
@@ -143,6 +144,14 @@ using SettlingLaw = std::variant<Stokes, SchillerNaumann, FergusonChurch, Hinder
 // along-bed part w_s sin(theta) is dropped (0.01 w_s on the paper's 1 % slope: 0.09 mm/s for its
 // 100 um class, in a current of 0.11 m/s) and the normal part is w_s instead of w_s cos(theta)
 // (5e-5 relative). Zero for grains that are not denser than the fluid.
+// Where a settling law (by its case-file name) leaves the range of particle Reynolds numbers
+// Re_p = w_s d / nu it was fitted or derived for: "" inside, else the range in words. Stokes:
+// creeping flow, Re_p < 1 (at Re_p = 1 it is 15 % faster than Schiller-Naumann); Schiller-Naumann
+// with Newton's C_D = 0.44 above Re_p = 1000: up to the drag crisis, Re_p < 2e5 (Clift, Grace &
+// Weber 1978, ch. 5); Ferguson & Church (2004) and a constant speed: no limit (the first tends to
+// a constant drag coefficient at large Re_p).
+std::string settling_law_range(const std::string& law, double re_p);
+
 double settling_velocity(const SettlingLaw& law, const GrainProperties& grain, const FluidProperties& fluid);
 
 // Reduction factor in (0, 1] for a suspension of total solids volume fraction c_total: the

@@ -62,4 +62,36 @@ expect_in_stderr "key 'grid.ranks'"
 timeout 60 "$TURBID" check "$BOX" --set "grid.cells=[8,2,32]" --set "grid.ranks=[1,16]" >"$WORK/out" 2>"$WORK/err"
 [ $? = 2 ] && pass "check refuses blocks narrower than the particles' halo (exit 2)" || fail "check accepted grid.ranks [1,16]"
 expect_in_stderr "narrower than the particles' halo"
+# A grid that cannot fit in memory (issue 29, item 6): 10^12 cells are refused before anything is
+# allocated or written, with the estimate and the memory available, on 1 and 2 ranks (the ranks
+# agree, none waits); `check` refuses it too, and grid.check_memory = false lets it through.
+for np in 1 2; do
+  timeout 60 $MPIEXEC -n $np "$TURBID" run "$CASE" -q --output huge --set "grid.cells=[10000000,1000,100]" >"$WORK/out" 2>"$WORK/err"
+  got=$?
+  [ "$got" = 2 ] && pass "10^12 cells on $np rank(s) refused (exit 2)" || { fail "10^12 cells on $np rank(s): exit $got"; cat "$WORK/err"; }
+  expect_in_stderr "key 'grid.cells': 10000000 x 1000 x 100 cells need about"
+  expect_in_stderr "available (MemAvailable, /proc/meminfo)"
+  [ ! -e huge ] && pass "nothing written" || { fail "huge/ was written"; rm -rf huge; }
+done
+expect_status 2 "check refuses 10^12 cells" -- timeout 60 "$TURBID" check "$CASE" --set "grid.cells=[10000000,1000,100]"
+expect_status 0 "check accepts them with grid.check_memory = false" -- \
+  timeout 60 "$TURBID" check "$CASE" --set "grid.cells=[10000000,1000,100]" --set grid.check_memory=false
+grep -q "^# memory: about 1.6.e+05 GiB per rank on 1 rank(s)" "$WORK/out" && pass "and prints the estimate" \
+  || { fail "check's memory line"; head -3 "$WORK/out"; }
+# Accepted with a warning naming the key (issue 29, item 12): a settling law outside its range,
+# with the particle Reynolds number (Stokes at d = 1 m gives 9e5 m/s), and sample times after
+# time.end (a shortened case leaves them out); none for the case as it is.
+CHANNEL=$SRC/cases/paper_channel/case.toml
+expect_status 0 "Stokes at d = 1 m is accepted" -- timeout 60 "$TURBID" check "$CHANNEL" --set scalars.0.diameter=1.0
+expect_in_stderr "warning: key 'scalars[0].diameter': 1 m settles at 901854 m/s by settling_law = \"stokes\", at a particle Reynolds number of 9.01854e+11"
+expect_in_stderr "(Schiller-Naumann gives 7.0137 m/s"
+expect_status 0 "Schiller-Naumann at d = 1 m is accepted" -- timeout 60 "$TURBID" check "$CHANNEL" --set scalars.0.diameter=1.0 \
+  --set scalars.0.settling_law=schiller_naumann
+expect_in_stderr "beyond the drag crisis"
+expect_status 0 "sample times after time.end are accepted" -- timeout 60 "$TURBID" check "$CHANNEL" --set time.end=5
+expect_in_stderr "warning: key 'diagnostics.sample_times': 2 sample time(s) from 20 s on are after time.end = 5 s"
+timeout 60 "$TURBID" check "$CHANNEL" >"$WORK/out" 2>"$WORK/err"
+[ ! -s "$WORK/err" ] && pass "no warning for the channel case as it is (100 um: Re_p 0.9)" || { fail "warnings for the plain case"; cat "$WORK/err"; }
+expect_status 0 "100 um grains are within Stokes's range" -- timeout 60 "$TURBID" check "$CHANNEL" --set scalars.0.diameter=100e-6
+[ ! -s "$WORK/err" ] && pass "no warning" || { fail "a warning for 100 um"; cat "$WORK/err"; }
 finish

@@ -65,3 +65,21 @@ TEST(SedimentConfig, InconsistentSettingsNameTheKey) {
   EXPECT_NE(error_of("hindered = true\n").find("scalars[0].hindered"), std::string::npos);
   EXPECT_NE(error_of("diameter = 1e-5\nsettling_law = \"newton\"\n").find("scalars[0].settling_law"), std::string::npos);
 }
+
+// The settling laws see the case's fluid (issue 29, item 16): mu = fluid.viscosity x fluid.density,
+// not a fixed water viscosity. Stokes's speed is g d^2 (rho_p - rho) / (18 mu): at twice the
+// kinematic viscosity and a denser fluid, the hand value to round-off.
+TEST(SedimentConfig, SettlingUsesTheCaseFluid) {
+  toml::table doc = toml::parse(
+      "[time]\nend = 1.0\n[fluid]\nviscosity = 2.0e-6\ndensity = 1020.0\n[[scalars]]\nname = \"sed\"\n"
+      "diameter = 12.0e-6\n");
+  const Config c = parse_config(doc);
+  const double hand = 9.81 * 12e-6 * 12e-6 * (2650.0 - 1020.0) / (18.0 * 2.0e-6 * 1020.0);
+  EXPECT_NEAR(c.scalars[0].settling_velocity / hand, 1.0, 1e-14);
+  // The law's range: Stokes beyond Re_p = 1 is accepted with a warning naming the key.
+  EXPECT_TRUE(c.warnings.empty());
+  toml::table big = toml::parse("[time]\nend = 1.0\n[[scalars]]\nname = \"sed\"\ndiameter = 1.0e-3\n");
+  const Config b = parse_config(big);
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_NE(b.warnings[0].find("key 'scalars[0].diameter'"), std::string::npos) << b.warnings[0];
+}
