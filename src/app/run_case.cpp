@@ -20,6 +20,7 @@
 
 #include "solver/simulation.hpp"
 #include "core/config.hpp"
+#include "core/binary_io.hpp"
 #include "core/config_reader.hpp"
 #include "core/timer.hpp"
 #include "coupling/particles_setup.hpp"
@@ -290,18 +291,25 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     // scalars) is reported once, with the reason of the lowest rank that failed: rank 0 reads
     // the rank count in its header, where a higher rank would only find its file missing.
     std::string error;
+    int corrupt = 0;  // a damaged file, not one of another run: the hint about rank counts would mislead
     try {
       read_checkpoint(sim, prog, opt.restart);
+    } catch (const CorruptFile& e) {
+      error = e.what();
+      corrupt = 1;
     } catch (const std::exception& e) {
       error = e.what();
     }
     const int size = size_of(comm), mine = error.empty() ? size : rank;
     int first = size;
     MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-    if (first < size)
+    if (first < size) {
+      MPI_Bcast(&corrupt, 1, MPI_INT, first, comm);
       throw ConfigError("--restart " + opt.restart + ": " + broadcast_string(error, comm, first) +
-                        " (continue with --restart RUN alone, or give the case file the run's --set overrides, on "
-                        "the rank count of the original run)");
+                        (corrupt ? std::string(" (the checkpoint is damaged: restart from an earlier copy of the run)")
+                                 : std::string(" (continue with --restart RUN alone, or give the case file the run's "
+                                               "--set overrides, on the rank count of the original run)")));
+    }
     dir = open_run_dir(out_opt, comm, rank, lock);
   }
   // The first part's resolved configuration stays config.resolved.toml; each restart adds

@@ -9,6 +9,11 @@
 
 namespace turbid {
 
+// A file that cannot be what it claims (truncated, a length or count it cannot hold).
+struct CorruptFile : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct BinaryWriter {
   std::ostream& out;
   template <class T>
@@ -38,7 +43,7 @@ struct BinaryReader {
   template <class T = double>
   std::vector<T> get_vec() {
     const auto n = get<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 40) / sizeof(T)) throw std::runtime_error(what + " " + path + " is corrupt");
+    check_length(n, sizeof(T));
     std::vector<T> v(n);
     f.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
     check();
@@ -48,14 +53,26 @@ struct BinaryReader {
   void read_into(std::vector<T>& v) { v = get_vec<T>(); }
   std::string get_str() {
     const auto n = get<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 32)) throw std::runtime_error(what + " " + path + " is corrupt");
+    check_length(n, 1);
     std::string s(n, '\0');
     f.read(s.data(), std::streamsize(n));
     check();
     return s;
   }
+  // A stored length longer than what is left of the file is corruption (not an allocation of
+  // up to 2^64 bytes that fails with std::bad_alloc or std::length_error).
+  void check_length(std::uint64_t n, std::size_t item) {
+    const auto here = f.tellg();
+    f.seekg(0, std::ios::end);
+    const auto end = f.tellg();
+    f.seekg(here);
+    const auto left = std::uint64_t(end - here);
+    if (n > left / item)
+      throw CorruptFile(what + " " + path + " is corrupt: an array of " + std::to_string(n) +
+                               " values where " + std::to_string(left) + " bytes are left");
+  }
   void check() const {
-    if (!f) throw std::runtime_error(what + " " + path + " is truncated");
+    if (!f) throw CorruptFile(what + " " + path + " is truncated");
   }
 };
 

@@ -393,9 +393,30 @@ Config parse_config(toml::table& doc) {
     }
     const std::vector<double> yf =
         c.stretching == "faces" ? c.y_faces : stretched_faces(c.stretching, c.ny, c.ly, c.stretch_beta);
-    double h = c.lx / c.nx;
+    double h_y = c.ly;
+    for (int j = 0; j < c.ny; ++j) h_y = std::min(h_y, yf[size_t(j + 1)] - yf[size_t(j)]);
+    // A stretching so strong that the smallest cell is below 1/1000 of the mean (grid.beta = 6 on
+    // the channel's 40 rows: 1/5800) leaves the pressure solve's round-off above the divergence
+    // check of the start (2e-10 there; 3.7e-11 at 1/970); beta = 20 makes a cell of 0 m.
+    const double mean_y = c.ly / c.ny;
+    if (!(h_y > 1e-3 * mean_y)) {
+      std::snprintf(b, sizeof b, "%s: the smallest cell is %.3g m, 1/%.3g of the mean height %.3g m of the %d rows; at most "
+                    "1/1000 (a smaller %s)", c.stretching == "faces" ? "the face heights" : "the stretching",
+                    h_y, mean_y / h_y, mean_y, c.ny, c.stretching == "faces" ? "spread of the faces" : "grid.beta");
+      throw ConfigError(std::string("key '") + (c.stretching == "faces" ? "grid.y_faces" : "grid.beta") + "': " + b);
+    }
+    double h = std::min(c.lx / c.nx, h_y);
     if (c.nz > 1) h = std::min(h, c.lz / c.nz);
-    for (int j = 0; j < c.ny; ++j) h = std::min(h, yf[size_t(j + 1)] - yf[size_t(j)]);
+    // An initial velocity (or noise) that no step could follow: 1e300 m/s overflowed the first
+    // projection, reported as a divergence left by the boundary conditions.
+    const double u0 = std::abs(c.initial_velocity[0]) + std::abs(c.initial_velocity[1]) +
+                      std::abs(c.initial_velocity[2]) + c.perturbation;
+    if (c.dt_fixed == 0 && c.solve_fluid && !(c.t_end * u0 / (c.cfl * h) <= 1e9)) {
+      std::snprintf(b, sizeof b, "key 'initial.%s': %g m/s through cells of %.3g m would take %.3g steps to time.end = "
+                    "%g s (cfl %g); at most 1e9", c.perturbation > u0 - c.perturbation ? "perturbation" : "velocity", u0,
+                    h, c.t_end * u0 / (c.cfl * h), c.t_end, c.cfl);
+      throw ConfigError(b);
+    }
     for (int f = 0; f < kFaces; ++f)
       for (size_t q = 0; q < c.faces[f].patches.size(); ++q) {
         const Patch& p = c.faces[f].patches[q];

@@ -231,14 +231,14 @@ struct RankFile {
 RankFile read_rank_file(const std::string& path, const Grid& g, std::size_t n_fields, bool header_only) {
   BinaryReader r{std::ifstream(path, std::ios::binary), path};
   RankFile h;
-  if (!r.f) throw std::runtime_error("no checkpoint file " + path);
+  if (!r.f) throw std::runtime_error(os_error("cannot read checkpoint file " + path));
   char magic[8];
   r.f.read(magic, sizeof magic);
   h.v02 = r.f && std::equal(magic, magic + 8, kMagic02);
   h.v03 = r.f && std::equal(magic, magic + 8, kMagic03);
   h.v04 = r.f && std::equal(magic, magic + 8, kMagic04);
   if (!r.f || !(h.v02 || h.v03 || h.v04 || std::equal(magic, magic + 8, kMagic)))
-    throw std::runtime_error(path + " is not a turbid checkpoint");
+    throw CorruptFile(path + " is not a turbid checkpoint");
   h.nx = r.get<std::int32_t>(), h.ny = r.get<std::int32_t>(), h.nz = r.get<std::int32_t>();
   h.size = r.get<std::int32_t>(), h.rank = r.get<std::int32_t>();
   // Format 02 did not record its process grid: it was then most likely the automatic x-first one.
@@ -248,10 +248,19 @@ RankFile read_rank_file(const std::string& path, const Grid& g, std::size_t n_fi
     h.pz = r.get<std::int32_t>();
   }
   h.ns = r.get<std::int32_t>();
+  // Counts read back as they were written, or the file is damaged (a negative count would be
+  // an allocation of 2^64 values).
+  if (h.size < 1 || h.rank < 0 || h.rank >= h.size || h.px < 1 || h.pz < 1 || h.px * h.pz != h.size || h.ns < 0 ||
+      h.ns > 1 << 20)
+    throw CorruptFile(path + " is corrupt: its header reads " + std::to_string(h.size) + " ranks, rank " +
+                             std::to_string(h.rank) + ", process grid " + std::to_string(h.px) + " x " +
+                             std::to_string(h.pz) + ", " + std::to_string(h.ns) + " scalars");
   if (h.nx != g.nx || h.ny != g.ny || h.nz != g.nz)
     throw std::runtime_error("checkpoint grid " + std::to_string(h.nx) + "x" + std::to_string(h.ny) + "x" +
                              std::to_string(h.nz) + " differs from the case grid");
   if (header_only) return h;
+  if (std::size_t(h.ns) + 5 != n_fields)
+    throw std::runtime_error(path + " holds " + std::to_string(h.ns) + " scalars, the case " + std::to_string(n_fields - 5));
   h.time = r.get<double>();
   h.dt = r.get<double>();
   h.step = long(r.get<std::int64_t>());

@@ -25,4 +25,22 @@ for n in 0 1 2 3 4; do
   [ -e r$n/checkpoint/complete ] && [ ! -e r$n/checkpoint.old ] && [ ! -e r$n/checkpoint.tmp ] \
     && pass "one checkpoint left, complete" || { fail "point $n: folders after the run"; ls r$n; }
 done
+# A damaged checkpoint is refused with exit 2 and what is wrong with it (issue 29, item 18), not
+# with std::length_error or std::bad_alloc from a count read as 2^64 or an array of 2^36 values,
+# and not with a hint about rank counts: on 2 ranks, a negative scalar count in rank 1's header,
+# and in rank 0's file the first array's length (offset 96: magic, 8 counts, time, dt, step, one
+# scalar's budget) set to 2^36.
+timeout 120 $MPIEXEC -n 2 "$TURBID" run "$CASE" -q --set time.end=0.5 --set output.plots=false --output two >/dev/null 2>&1 \
+  || fail "the 2-rank run to 0.5 s"
+corrupt() {  # corrupt FOLDER FILE OFFSET FORMAT VALUE
+  rm -rf "$1" && cp -r two "$1"
+  /usr/bin/python3 -c "import struct,sys; f=open(sys.argv[1],'r+b'); f.seek(int(sys.argv[2])); f.write(struct.pack(sys.argv[3], int(sys.argv[4])))" \
+    "$1/checkpoint/$2" "$3" "$4" "$5"
+}
+corrupt negative rank_0001.bin 36 '<i' -5
+expect_status 2 "a negative scalar count in rank 1's file" -- timeout 120 $MPIEXEC -n 2 "$TURBID" run -q --restart negative --set time.end=1
+expect_in_stderr "negative/checkpoint/rank_0001.bin is corrupt: its header reads 2 ranks, rank 1, process grid 2 x 1, -5 scalars (the checkpoint is damaged"
+corrupt long rank_0000.bin 96 '<Q' 68719476736
+expect_status 2 "an array length of 2^36 in rank 0's file" -- timeout 120 $MPIEXEC -n 2 "$TURBID" run -q --restart long --set time.end=1
+expect_in_stderr "long/checkpoint/rank_0000.bin is corrupt: an array of 68719476736 values where"
 finish

@@ -94,4 +94,16 @@ timeout 60 "$TURBID" check "$CHANNEL" >"$WORK/out" 2>"$WORK/err"
 [ ! -s "$WORK/err" ] && pass "no warning for the channel case as it is (100 um: Re_p 0.9)" || { fail "warnings for the plain case"; cat "$WORK/err"; }
 expect_status 0 "100 um grains are within Stokes's range" -- timeout 60 "$TURBID" check "$CHANNEL" --set scalars.0.diameter=100e-6
 [ ! -s "$WORK/err" ] && pass "no warning" || { fail "a warning for 100 um"; cat "$WORK/err"; }
+# Causes named up front (issue 29, item 18): a stretching whose smallest cell is below 1/1000 of
+# the mean (grid.beta = 20 made a cell of 0 m, 6 left a divergence of 2e-10 at the start, both
+# exit 4 "check the boundary conditions"), an initial velocity no step can follow (1e300 m/s).
+for beta in 20 6; do
+  expect_status 2 "grid.beta = $beta on the channel's 40 rows" -- timeout 60 "$TURBID" check "$CHANNEL" --set grid.beta=$beta
+  expect_in_stderr "key 'grid.beta': the stretching: the smallest cell is"
+done
+expect_status 0 "grid.beta = 5 (1/970 of the mean) runs" -- timeout 60 "$TURBID" run "$CHANNEL" -q --output beta5 \
+  --set grid.beta=5 --set time.max_steps=2 --set output.plots=false
+expect_status 2 "initial.velocity = [1e300, 0, 0]" -- timeout 60 "$TURBID" run "$CASE" -q --output fast --set "initial.velocity=[1e300,0,0]"
+expect_in_stderr "key 'initial.velocity': 1e+300 m/s through cells of"
+[ ! -e fast ] && pass "nothing written" || fail "fast/ was written"
 finish
