@@ -15,12 +15,14 @@ namespace {
 
 Vec3 vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-Material read_material(TableReader t, bool wall) {
+// A particle material (defaults: E = 5 MPa, nu = 0.45), or the walls' (like_particles: the
+// first particle material's E and nu by default, so that a wall is as stiff as what hits it).
+Material read_material(TableReader t, bool wall, const Material* like_particles = nullptr) {
   Material m;
   if (!wall) m.name = t.text("name", "default");
   if (!wall) m.density = t.real("density", 2650, Range::positive());
-  m.youngs_modulus = t.real("youngs_modulus", 5e6, Range::positive());
-  m.poisson_ratio = t.real("poisson_ratio", 0.45, {-1.0, 0.5, true, true});
+  m.youngs_modulus = t.real("youngs_modulus", like_particles ? like_particles->youngs_modulus : 5e6, Range::positive());
+  m.poisson_ratio = t.real("poisson_ratio", like_particles ? like_particles->poisson_ratio : 0.45, {-1.0, 0.5, true, true});
   if (wall) m.rigid = t.boolean("rigid", false);
   if (!wall) m.fixed = t.boolean("fixed", false);
   t.finish();
@@ -70,7 +72,7 @@ void read_dem_models(TableReader& d, DemCase& c) {
   }
   s.materials.clear();
   for (auto& m : d.tables("materials")) s.materials.push_back(read_material(m, false));
-  s.wall_material = read_material(d.table("wall_material"), true);
+  s.wall_material = read_material(d.table("wall_material"), true, &s.materials.front());
 
   {
     TableReader t = d.table("contact");

@@ -106,4 +106,12 @@ expect_status 0 "grid.beta = 5 (1/970 of the mean) runs" -- timeout 60 "$TURBID"
 expect_status 2 "initial.velocity = [1e300, 0, 0]" -- timeout 60 "$TURBID" run "$CASE" -q --output fast --set "initial.velocity=[1e300,0,0]"
 expect_in_stderr "key 'initial.velocity': 1e+300 m/s through cells of"
 [ ! -e fast ] && pass "nothing written" || fail "fast/ was written"
+# DEM walls take the particles' material unless told otherwise (issue 29, item 13): the resolved
+# configuration of a case without [particles.wall_material] carries the first material's E; a
+# case that gives the wall's keeps them.
+wall_modulus() { /usr/bin/python3 -c "import sys,tomllib; print(tomllib.loads(sys.stdin.read())['particles']['wall_material']['youngs_modulus'])"; }
+got=$(timeout 60 "$TURBID" check "$SRC/cases/settling_sphere/case.toml" --set particles.materials.0.youngs_modulus=7e7 2>/dev/null | grep -v '^#' | wall_modulus)
+[ "$got" = 70000000.0 ] && pass "a wall without its own material takes the particles' E (7e7)" || fail "wall E $got, wanted 7e7"
+got=$(timeout 60 "$TURBID" check "$BOX" --set particles.materials.0.youngs_modulus=7e7 2>/dev/null | grep -v '^#' | wall_modulus)
+[ "$got" = 5000000.0 ] && pass "a wall_material given keeps its E (5e6)" || fail "dem_settle_box wall E $got, wanted 5e6"
 finish
