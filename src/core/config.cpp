@@ -1,5 +1,6 @@
 #include "core/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -87,6 +88,19 @@ void parse_scalars(TableReader& root, Config& c) {
       if (sc.settling_law == "stokes") sc.settling_velocity = settling_velocity(Stokes{}, gp, fluid);
       else if (sc.settling_law == "schiller_naumann") sc.settling_velocity = settling_velocity(SchillerNaumann{}, gp, fluid);
       else sc.settling_velocity = settling_velocity(FergusonChurch{sc.ferguson_church_c1, sc.ferguson_church_c2}, gp, fluid);
+    }
+    // A law outside its range (Stokes at d = 1 m would give 9e5 m/s): accepted, with a warning
+    // giving the particle Reynolds number Re_p = w_s d / nu (settling_law_range, settling.hpp).
+    if (const std::string range = settling_law_range(sc.settling_law, sc.settling_velocity * sc.diameter / c.nu);
+        !range.empty()) {
+      std::string alt;
+      if (sc.settling_law == "stokes")
+        alt = " (Schiller-Naumann gives " + format_number(settling_velocity(SchillerNaumann{}, gp, fluid)) +
+              " m/s: settling_law = \"schiller_naumann\")";
+      c.warnings.push_back("key '" + s.key_path("diameter") + "': " + format_number(sc.diameter) + " m settles at " +
+                           format_number(sc.settling_velocity) + " m/s by settling_law = \"" + sc.settling_law +
+                           "\", at a particle Reynolds number of " +
+                           format_number(sc.settling_velocity * sc.diameter / c.nu) + ", " + range + alt);
     }
     sc.excess_density_ratio =
         s.real("excess_density_ratio", grain ? submerged_specific_gravity(gp, fluid) : 0.0, Range::any());
@@ -270,6 +284,7 @@ Config parse_config(toml::table& doc) {
     c.px = int(p[0]);
     c.pz = int(p[1]);
     c.sweep_cache_kib = g.real("sweep_cache_kib", 4096.0, Range::positive());
+    c.check_memory = g.boolean("check_memory", true);
     g.finish();
   }
   {
@@ -325,6 +340,14 @@ Config parse_config(toml::table& doc) {
       c.sample_times = d.reals("sample_times", {}, 0, Range::nonnegative());
       for (size_t q = 1; q < c.sample_times.size(); ++q)
         if (!(c.sample_times[q - 1] < c.sample_times[q])) d.fail("sample_times", "times must increase strictly");
+      // Kept (a restart with a later time.end writes them), with a warning: a shortened case
+      // (--set time.end) leaves its later samples out.
+      const auto late = std::find_if(c.sample_times.begin(), c.sample_times.end(), [&](double t) { return t > c.t_end; });
+      if (late != c.sample_times.end())
+        c.warnings.push_back("key '" + d.key_path("sample_times") + "': " +
+                             std::to_string(c.sample_times.end() - late) + " sample time(s) from " +
+                             format_number(*late) + " s on are after time.end = " + format_number(c.t_end) +
+                             " s: this run does not write them (the final sample is written at time.end)");
     }
     // The particles' budget and deposit per size bin (edges of the real diameter).
     if (d.has("particle_bins")) {
@@ -370,9 +393,30 @@ Config parse_config(toml::table& doc) {
     }
     const std::vector<double> yf =
         c.stretching == "faces" ? c.y_faces : stretched_faces(c.stretching, c.ny, c.ly, c.stretch_beta);
-    double h = c.lx / c.nx;
+    double h_y = c.ly;
+    for (int j = 0; j < c.ny; ++j) h_y = std::min(h_y, yf[size_t(j + 1)] - yf[size_t(j)]);
+    // A stretching so strong that the smallest cell is below 1/1000 of the mean (grid.beta = 6 on
+    // the channel's 40 rows: 1/5800) leaves the pressure solve's round-off above the divergence
+    // check of the start (2e-10 there; 3.7e-11 at 1/970); beta = 20 makes a cell of 0 m.
+    const double mean_y = c.ly / c.ny;
+    if (!(h_y > 1e-3 * mean_y)) {
+      std::snprintf(b, sizeof b, "%s: the smallest cell is %.3g m, 1/%.3g of the mean height %.3g m of the %d rows; at most "
+                    "1/1000 (a smaller %s)", c.stretching == "faces" ? "the face heights" : "the stretching",
+                    h_y, mean_y / h_y, mean_y, c.ny, c.stretching == "faces" ? "spread of the faces" : "grid.beta");
+      throw ConfigError(std::string("key '") + (c.stretching == "faces" ? "grid.y_faces" : "grid.beta") + "': " + b);
+    }
+    double h = std::min(c.lx / c.nx, h_y);
     if (c.nz > 1) h = std::min(h, c.lz / c.nz);
-    for (int j = 0; j < c.ny; ++j) h = std::min(h, yf[size_t(j + 1)] - yf[size_t(j)]);
+    // An initial velocity (or noise) that no step could follow: 1e300 m/s overflowed the first
+    // projection, reported as a divergence left by the boundary conditions.
+    const double u0 = std::abs(c.initial_velocity[0]) + std::abs(c.initial_velocity[1]) +
+                      std::abs(c.initial_velocity[2]) + c.perturbation;
+    if (c.dt_fixed == 0 && c.solve_fluid && !(c.t_end * u0 / (c.cfl * h) <= 1e9)) {
+      std::snprintf(b, sizeof b, "key 'initial.%s': %g m/s through cells of %.3g m would take %.3g steps to time.end = "
+                    "%g s (cfl %g); at most 1e9", c.perturbation > u0 - c.perturbation ? "perturbation" : "velocity", u0,
+                    h, c.t_end * u0 / (c.cfl * h), c.t_end, c.cfl);
+      throw ConfigError(b);
+    }
     for (int f = 0; f < kFaces; ++f)
       for (size_t q = 0; q < c.faces[f].patches.size(); ++q) {
         const Patch& p = c.faces[f].patches[q];
