@@ -232,6 +232,8 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   Config cfg = parse_config(doc);
   std::optional<FlowParticles> particle_case;
   if (cfg.particles) particle_case = read_flow_particles(doc, cfg);
+  if (particle_case && cfg.px == 0 && cfg.pz == 0)  // grid.ranks not given
+    particle_process_grid(*particle_case, make_grid(cfg), cfg, size_of(comm), cfg.px, cfg.pz);
   check_process_grid(cfg, size_of(comm), particle_case ? &*particle_case : nullptr);
   check_memory(cfg, particle_case ? &*particle_case : nullptr, comm);
   const bool restarted = !opt.restart.empty();

@@ -215,6 +215,44 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   return fp;
 }
 
+void particle_process_grid(const FlowParticles& fp, const Grid& g, const Config& c, int size, int& px, int& pz) {
+  int ax = 0, az = 0;
+  auto_process_grid(g, size, ax, az);
+  // The ranks whose blocks (x and z extents, the fluid's split) meet some injection region.
+  auto sharing = [&](int x, int z) {
+    std::vector<int> xs, xn, zs, zn;
+    split_evenly(g.nx, x, xs, xn);
+    split_evenly(g.nz, z, zs, zn);
+    int n = 0;
+    for (int i = 0; i < x; ++i)
+      for (int k = 0; k < z; ++k) {
+        const double x0 = xs[size_t(i)] * g.dx, x1 = (xs[size_t(i)] + xn[size_t(i)]) * g.dx;
+        const double z0 = zs[size_t(k)] * g.dz, z1 = (zs[size_t(k)] + zn[size_t(k)]) * g.dz;
+        for (const InjectorSpec& j : fp.dem.injectors)
+          if (j.lo.x <= x1 && j.hi.x >= x0 && j.lo.z <= z1 && j.hi.z >= z0) {
+            ++n;
+            break;
+          }
+      }
+    return n;
+  };
+  int best = -1;
+  px = ax;
+  pz = az;
+  for (int x = size; x >= 1; --x) {
+    if (size % x) continue;
+    int tx = x, tz = size / x;
+    if (!resolve_process_grid(g, size, tx, tz).empty() || !check_particle_halo(fp, g, c, tx, tz).empty()) continue;
+    const int n = sharing(tx, tz);
+    if (n > best || (n == best && tx == ax && tz == az)) {
+      best = n;
+      px = tx;
+      pz = tz;
+    }
+  }
+  if (best < 0) px = pz = 0;  // none fits: the flow's own choice reports why
+}
+
 std::string check_particle_halo(const FlowParticles& fp, const Grid& g, const Config& c, int px, int pz) {
   const double cutoff = fp.dem.d_max + fp.dem.settings.skin;
   char b[400];

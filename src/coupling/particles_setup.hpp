@@ -73,6 +73,14 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c);
 // that, so that a particle meets one image of another at most.
 std::string check_particle_halo(const FlowParticles& fp, const Grid& g, const Config& c, int px, int pz);
 
+// The automatic process grid of a flow case with particles (grid.ranks not given): among the
+// px x pz = size grids that the flow and the particles' halo accept, the one whose blocks share
+// the injection regions among the most ranks (where the particles enter and, in a channel, settle),
+// and among those the flow's automatic choice (auto_process_grid) or the cheapest halo. The
+// particle channel's inflow on x_lo then splits the span, not x, which left every particle on
+// one rank.
+void particle_process_grid(const FlowParticles& fp, const Grid& g, const Config& c, int size, int& px, int& pz);
+
 // The DEM on the fluid's partition, its injectors added (communicator: a duplicate of the
 // Decomp's, owned by the returned holder).
 struct ParticleSystem {

@@ -10,6 +10,7 @@
 #include "coupling/particles_setup.hpp"
 #include "particles/dem_config.hpp"
 #include "particles/dem_system.hpp"
+#include "solver/simulation.hpp"
 
 namespace turbid {
 namespace {
@@ -369,6 +370,51 @@ TEST(DemSetup, ParticleOnlyCaseRefusesWhatNeedsWater) {
     doc.erase("particles");
     EXPECT_NE(error_of(doc).find("key 'fluid.solve'"), std::string::npos) << error_of(doc);
   }
+}
+
+// The automatic process grid with particles: a channel whose particles enter through an inflow
+// patch on x_lo (the particle channel's set-up) splits the span, so that both ranks share them,
+// where the flow's own choice splits x (the cheaper halo) and left every particle on rank 0; with
+// particles injected over the whole box the flow's choice stays.
+TEST(DemSetup, ProcessGridSharesTheInjection) {
+  auto channel = [](const std::string& injection) {
+    toml::table doc = toml::parse(R"(
+[domain]
+length = [1.0, 0.1, 0.1]
+[grid]
+cells = [64, 8, 8]
+[time]
+end = 1.0
+[les]
+model = "none"
+[boundary]
+x_lo = { type = "wall", patch = [{ type = "inflow", y = [0.0, 0.03], velocity = 0.1 }] }
+x_hi = { type = "outflow" }
+y_lo = { type = "wall" }
+y_hi = { type = "wall" }
+z_lo = { type = "wall" }
+z_hi = { type = "wall" }
+[particles]
+coupling = "one_way"
+[[particles.injection]]
+)" + injection + R"(
+number_rate = 100.0
+diameter = 1e-3
+)");
+    const Config c = parse_config(doc);
+    const FlowParticles fp = read_flow_particles(doc, c);
+    int px = -1, pz = -1, ax = 0, az = 0;
+    particle_process_grid(fp, make_grid(c), c, 2, px, pz);
+    auto_process_grid(make_grid(c), 2, ax, az);
+    return std::array<int, 4>{px, pz, ax, az};
+  };
+  const auto inflow = channel("mode = \"inflow\"\nface = \"x_lo\"");
+  EXPECT_EQ(inflow[2], 2);  // the flow alone splits x
+  EXPECT_EQ(inflow[0], 1);
+  EXPECT_EQ(inflow[1], 2);
+  const auto everywhere = channel("min = [0.0, 0.0, 0.0]\nmax = [1.0, 0.1, 0.1]");
+  EXPECT_EQ(everywhere[0], everywhere[2]);
+  EXPECT_EQ(everywhere[1], everywhere[3]);
 }
 
 }  // namespace
