@@ -7,6 +7,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/grid.hpp"
+#include "core/sediment_inflow.hpp"
 #include "sediment/settling.hpp"
 
 namespace turbid {
@@ -241,6 +242,7 @@ void check_patches_select_cells(const Config& c) {
 
 Config parse_config(toml::table& doc) {
   Config c;
+  c.warnings = expand_sediment_inflow(doc);  // [sediment_inflow] -> classes, patch values, injector
   TableReader root(doc, "");
   {
     TableReader d = root.table("domain");
@@ -381,6 +383,7 @@ Config parse_config(toml::table& doc) {
   }
   c.particles = root.has("particles");
   root.leave_to_others("particles");
+  root.leave_to_others("sediment_inflow");  // expanded above
   root.finish();
   // A run that could never finish: more than 1e9 steps of a fixed time.dt, or of the advective
   // limit of the fastest inflow (issue 29, item 12: time.dt = 1e-300, an inflow of 1e12 m/s).

@@ -1,0 +1,273 @@
+#include "core/sediment_inflow.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "core/config_reader.hpp"
+
+namespace turbid {
+namespace {
+
+constexpr int kGauss = 16;
+struct GaussLegendre {
+  std::array<double, kGauss> x{}, w{};
+  GaussLegendre() {  // nodes by Newton on P_n from the Chebyshev guesses
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < kGauss; ++i) {
+      double z = std::cos(pi * (i + 0.75) / (kGauss + 0.5)), dp = 0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1, p1 = z;
+        for (int k = 2; k <= kGauss; ++k) {
+          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+          p0 = p1, p1 = p2;
+        }
+        dp = kGauss * (z * p1 - p0) / (z * z - 1);
+        const double dz = p1 / dp;
+        z -= dz;
+        if (std::abs(dz) < 1e-16) break;
+      }
+      x[i] = z;
+      w[i] = 2 / ((1 - z * z) * dp * dp);
+    }
+  }
+};
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+const char* kFaces[] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+
+toml::array& array_of(toml::table& t, std::string_view key) {
+  if (!t.contains(key)) t.insert(key, toml::array{});
+  toml::array* a = t[key].as_array();
+  if (!a) throw ConfigError("key '" + std::string(key) + "': expected an array of tables");
+  return *a;
+}
+toml::table& table_of(toml::table& t, std::string_view key, const std::string& path) {
+  if (!t.contains(key)) t.insert(key, toml::table{});
+  toml::table* s = t[key].as_table();
+  if (!s) throw ConfigError("key '" + path + "': expected a table");
+  return *s;
+}
+
+struct FineClass {
+  double diameter, fraction;  // Stokes-equivalent diameter, mass fraction of the whole
+};
+struct CoarseInjector {
+  double fraction;            // mass fraction of the whole
+  std::string distribution;   // "rosin_rammler" or "fixed"
+  double d_min = 0, d_max = 0, d = 0;
+};
+
+}  // namespace
+
+double rosin_rammler_moment(double d63, double spread, int k, double a, double b) {
+  static const GaussLegendre gl;
+  if (!(b > a)) return 0.0;
+  constexpr int kSub = 64;
+  const double la = std::log(a), h = (std::log(b) - la) / kSub;
+  double sum = 0;
+  for (int s = 0; s < kSub; ++s) {
+    const double mid = la + (s + 0.5) * h;
+    for (int i = 0; i < kGauss; ++i) {
+      const double d = std::exp(mid + 0.5 * h * gl.x[i]), x = std::pow(d / d63, spread);
+      // d^k f(d) dd = d^k * n x e^{-x} / d * d(ln d)
+      sum += gl.w[i] * std::pow(d, k) * spread * x * std::exp(-x);
+    }
+  }
+  return 0.5 * h * sum;
+}
+
+double rosin_rammler_mass_fraction(const RosinRammlerSize& s, double a, double b) {
+  a = std::max(a, s.d_min), b = std::min(b, s.d_max);
+  return rosin_rammler_moment(s.d63, s.spread, 3, a, b) / rosin_rammler_moment(s.d63, s.spread, 3, s.d_min, s.d_max);
+}
+
+std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
+  std::vector<std::string> warnings;
+  toml::table* st = doc["sediment_inflow"].as_table();
+  if (!doc.contains("sediment_inflow")) return warnings;
+  if (!st) throw ConfigError("key 'sediment_inflow': expected a table");
+  if (st->contains("generated")) {
+    if (st->get("generated")->value_or(false)) return warnings;  // a resolved configuration: expanded already
+  }
+  TableReader r(*st, "sediment_inflow");
+  const std::string face = r.choice("face", "x_lo", {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"});
+  const double excess = r.real_required("excess_density", Range::positive());
+  const double rho_s = r.real("grain_density", 2650.0, Range::positive());
+  const std::string dist = r.choice("distribution", "rosin_rammler", {"rosin_rammler", "table"});
+  const double d_cut = r.real("d_cut", 12e-6, Range::positive());
+  const long n_fine = r.integer("fine_classes", 3, Range::closed(0, 1000));
+  const std::string prefix = r.text("name", "fine");
+  const std::string law = r.choice("settling_law", "stokes", {"stokes", "schiller_naumann", "ferguson_church"});
+  const bool has_diff = r.has("diffusivity");
+  const double diffusivity = has_diff ? r.real("diffusivity", 0.0, Range::nonnegative()) : 0.0;
+  const double parcel_d = r.has("parcel_diameter") ? r.real("parcel_diameter", 0.0, Range::positive()) : 0.0;
+  const bool has_interval = r.has("interval");
+  const double interval = has_interval ? r.real("interval", 0.0, Range::positive()) : 0.0;
+  std::string material = r.has("material") ? r.text("material", "") : "";
+
+  std::vector<FineClass> fines;
+  std::vector<CoarseInjector> coarse;
+  auto edges = [&](double lo, double hi) {  // n_fine log-spaced bins over [lo, hi]
+    std::vector<double> e(size_t(n_fine) + 1);
+    for (long i = 0; i <= n_fine; ++i) e[size_t(i)] = lo * std::pow(hi / lo, double(i) / double(n_fine));
+    e.front() = lo, e.back() = hi;
+    return e;
+  };
+  double fine_fraction = 0;
+  std::string range;
+  if (dist == "rosin_rammler") {
+    RosinRammlerSize s;
+    s.d63 = r.real_required("d63", Range::positive());
+    s.spread = r.real_required("spread", Range::positive());
+    s.d_min = r.real_required("d_min", Range::positive());
+    s.d_max = r.real_required("d_max", Range::positive());
+    if (!(s.d_max > s.d_min)) r.fail("d_max", "must exceed d_min (" + num(s.d_min) + " m)");
+    range = "[" + num(s.d_min) + ", " + num(s.d_max) + "] m";
+    const double hi = std::min(d_cut, s.d_max);
+    fine_fraction = d_cut > s.d_min ? rosin_rammler_mass_fraction(s, s.d_min, hi) : 0.0;
+    if (fine_fraction > 0 && n_fine == 0)
+      r.fail("fine_classes", "is 0, but " + num(fine_fraction) + " of the mass lies below d_cut = " + num(d_cut) + " m");
+    if (fine_fraction > 0) {
+      const auto e = edges(s.d_min, hi);
+      const double total = rosin_rammler_moment(s.d63, s.spread, 3, s.d_min, s.d_max);
+      for (long i = 0; i < n_fine; ++i) {
+        const double m3 = rosin_rammler_moment(s.d63, s.spread, 3, e[size_t(i)], e[size_t(i) + 1]);
+        const double m5 = rosin_rammler_moment(s.d63, s.spread, 5, e[size_t(i)], e[size_t(i) + 1]);
+        fines.push_back({std::sqrt(m5 / m3), m3 / total});
+      }
+    }
+    if (d_cut < s.d_max)
+      coarse.push_back({1.0 - fine_fraction, "rosin_rammler", std::max(d_cut, s.d_min), s.d_max, 0.0});
+    if (d_cut <= s.d_min) warnings.push_back("sediment_inflow.d_cut = " + num(d_cut) + " m lies below the distribution's range " + range + ": all the sediment is Lagrangian (particles)");
+    if (d_cut >= s.d_max) warnings.push_back("sediment_inflow.d_cut = " + num(d_cut) + " m lies above the distribution's range " + range + ": all the sediment is Eulerian (classes)");
+  } else {
+    const auto sizes = r.reals("sizes", {}, 0, Range::positive());
+    const auto frac = r.reals("mass_fractions", {}, sizes.size(), Range::nonnegative());
+    for (size_t i = 1; i < sizes.size(); ++i)
+      if (!(sizes[i] > sizes[i - 1])) r.fail("sizes", "must increase strictly");
+    double sum = 0;
+    for (double f : frac) sum += f;
+    if (std::abs(sum - 1.0) > 1e-6) r.fail("mass_fractions", "sum to " + num(sum) + ", not 1");
+    range = "[" + num(sizes.front()) + ", " + num(sizes.back()) + "] m";
+    std::vector<double> m2(size_t(std::max(n_fine, 1L)), 0.0), m0(m2.size(), 0.0);
+    for (size_t i = 0; i < sizes.size(); ++i) {
+      const double f = frac[i] / sum;
+      if (sizes[i] >= d_cut) {
+        if (f > 0) coarse.push_back({f, "fixed", 0, 0, sizes[i]});
+        continue;
+      }
+      fine_fraction += f;
+      if (n_fine == 0) continue;
+      // log-spaced bins over [smallest size, d_cut)
+      const double t = sizes.front() < d_cut ? std::log(sizes[i] / sizes.front()) / std::log(d_cut / sizes.front()) : 0.0;
+      const size_t b = std::min(size_t(t * double(n_fine)), size_t(n_fine) - 1);
+      m0[b] += f, m2[b] += f * sizes[i] * sizes[i];
+    }
+    if (fine_fraction > 0 && n_fine == 0)
+      r.fail("fine_classes", "is 0, but " + num(fine_fraction) + " of the mass lies below d_cut = " + num(d_cut) + " m");
+    for (size_t b = 0; b < m0.size() && fine_fraction > 0; ++b)
+      if (m0[b] > 0) fines.push_back({std::sqrt(m2[b] / m0[b]), m0[b]});  // empty bins make no class
+    if (d_cut <= sizes.front()) warnings.push_back("sediment_inflow.d_cut = " + num(d_cut) + " m lies below the distribution's range " + range + ": all the sediment is Lagrangian (particles)");
+    if (d_cut > sizes.back()) warnings.push_back("sediment_inflow.d_cut = " + num(d_cut) + " m lies above the distribution's range " + range + ": all the sediment is Eulerian (classes)");
+  }
+  r.finish();
+
+  // The inflow patch: the face itself (type = "inflow") or its first [[boundary.FACE.patch]] inflow.
+  const int f = int(std::find_if(std::begin(kFaces), std::end(kFaces), [&](const char* n) { return face == n; }) - std::begin(kFaces));
+  const int axis = f / 2, ta = axis == 0 ? 1 : 0, tb = axis == 2 ? 1 : 2;
+  const char* axes = "xyz";
+  double len[3] = {1.0, 1.0, 1.0};
+  if (const toml::array* l = doc["domain"]["length"].as_array(); l && l->size() == 3)
+    for (int k = 0; k < 3; ++k) len[k] = (*l)[size_t(k)].value_or(1.0);
+  const double rho_w = doc["fluid"]["density"].value_or(998.2);
+  const double R = rho_s / rho_w - 1.0;
+  if (!(R > 0)) r.fail("grain_density", "must exceed fluid.density (" + num(rho_w) + " kg/m3)");
+  toml::table* ft = doc["boundary"][face].as_table();
+  toml::table* patch = nullptr;
+  double area = 0;
+  std::string patch_key = "boundary." + face;
+  if (ft && ft->get("type") && ft->get("type")->value_or(std::string()) == "inflow") {
+    patch = ft, area = len[ta] * len[tb];
+  } else if (ft) {
+    if (toml::array* ps = ft->get("patch") ? ft->get("patch")->as_array() : nullptr) {
+      for (size_t n = 0; n < ps->size() && !patch; ++n) {
+        toml::table* p = (*ps)[n].as_table();
+        if (!p || (p->get("type") && p->get("type")->value_or(std::string()) != "inflow")) continue;
+        auto extent = [&](int a) {
+          const toml::array* e = p->get(std::string(1, axes[a])) ? p->get(std::string(1, axes[a]))->as_array() : nullptr;
+          return e && e->size() == 2 ? (*e)[1].value_or(len[a]) - (*e)[0].value_or(0.0) : len[a];
+        };
+        patch = p, area = extent(ta) * extent(tb), patch_key += ".patch[" + std::to_string(n) + "]";
+      }
+    }
+  }
+  if (!patch) r.fail("face", "boundary." + face + " has no inflow patch (type = \"inflow\" or a [[boundary." + face + ".patch]])");
+  const double u = patch->get("velocity") ? patch->get("velocity")->value_or(0.0) : 0.0;
+  if (!(u > 0) || !(area > 0))
+    throw ConfigError("key '" + patch_key + ".velocity': the sediment inflow needs an inflow velocity > 0 on a patch of positive area");
+  const double c_total = excess / R;
+  const double mass_flux = rho_s * c_total * area * u;  // kg/s of all sizes
+
+  // The Eulerian classes and their share of the excess density.
+  toml::array& scalars = array_of(doc, "scalars");
+  toml::table& ex = table_of(*patch, "excess_density", patch_key + ".excess_density");
+  for (size_t i = 0; i < fines.size(); ++i) {
+    const std::string name = prefix + "_" + std::to_string(i + 1);
+    for (const toml::node& s : scalars)
+      if (s.as_table() && (*s.as_table())["name"].value_or(std::string()) == name)
+        r.fail("name", "the generated class \"" + name + "\" is a [[scalars]] name already");
+    if (ex.contains(name)) r.fail("name", "the generated class \"" + name + "\" is in " + patch_key + ".excess_density already");
+    toml::table sc{{"name", name}, {"diameter", fines[i].diameter}, {"grain_density", rho_s}, {"settling_law", law}};
+    if (has_diff) sc.insert("diffusivity", diffusivity);
+    scalars.push_back(std::move(sc));
+    ex.insert(name, excess * fines[i].fraction);
+  }
+  if (scalars.empty()) doc.erase("scalars");
+  if (ex.empty()) patch->erase("excess_density");
+
+  // The Lagrangian part: one inflow injector (one per coarse size of a table).
+  if (!coarse.empty()) {
+    toml::table& parts = table_of(doc, "particles", "particles");
+    toml::array& mats = array_of(parts, "materials");
+    if (material.empty()) material = mats.empty() ? "sediment" : (*mats[0].as_table())["name"].value_or(std::string());
+    toml::table* mat = nullptr;
+    for (toml::node& m : mats)
+      if (m.as_table() && (*m.as_table())["name"].value_or(std::string()) == material) mat = m.as_table();
+    if (!mat) {
+      if (r.has("material")) r.fail("material", "no material named \"" + material + "\" in [[particles.materials]]");
+      mats.push_back(toml::table{{"name", material}, {"density", rho_s}});
+    } else if (std::abs((*mat)["density"].value_or(2650.0) - rho_s) > 1e-9 * rho_s) {
+      r.fail("grain_density", "is " + num(rho_s) + " kg/m3 but the particles' material \"" + material + "\" has density " +
+                                  num((*mat)["density"].value_or(2650.0)));
+    }
+    toml::array& inj = array_of(parts, "injection");
+    for (size_t k = 0; k < coarse.size(); ++k) {
+      const CoarseInjector& cj = coarse[k];
+      toml::table t{{"name", coarse.size() == 1 ? std::string("coarse") : "coarse_" + std::to_string(k + 1)},
+                    {"mode", "inflow"}, {"face", face}, {"material", material}, {"distribution", cj.distribution}};
+      if (cj.distribution == "rosin_rammler") {
+        t.insert("d63", (*st)["d63"].value_or(0.0));
+        t.insert("spread", (*st)["spread"].value_or(0.0));
+        t.insert("d_min", cj.d_min);
+        t.insert("d_max", cj.d_max);
+      } else {
+        t.insert("diameter", cj.d);
+      }
+      if (parcel_d > 0) t.insert("parcel_diameter", parcel_d);
+      t.insert("mass_rate", cj.fraction * mass_flux);
+      if (has_interval) t.insert("interval", interval);
+      inj.push_back(std::move(t));
+    }
+  }
+  st->insert_or_assign("generated", true);
+  return warnings;
+}
+
+}  // namespace turbid
