@@ -64,6 +64,54 @@ struct CoarseInjector {
   double d_min = 0, d_max = 0, d = 0;
 };
 
+
+std::vector<std::string> names_in(const toml::table& t, std::string_view key) {
+  std::vector<std::string> v;
+  if (const toml::array* a = t[key].as_array())
+    for (const toml::node& n : *a) v.push_back(n.value_or(std::string()));
+  return v;
+}
+bool named(const toml::node& n, const std::vector<std::string>& names) {
+  const toml::table* t = n.as_table();
+  return t && std::find(names.begin(), names.end(), (*t)["name"].value_or(std::string())) != names.end();
+}
+// Removes what an earlier expansion generated (recorded in the table's generated_* keys).
+void strip_generated(toml::table& doc, toml::table& st) {
+  const auto classes = names_in(st, "generated_classes"), injectors = names_in(st, "generated_injectors");
+  const bool particles = st["generated_particles"].value_or(false);
+  const auto material = names_in(st, "generated_material");
+  for (const char* k : {"generated_classes", "generated_injectors", "generated_particles", "generated_material"}) st.erase(k);
+  if (toml::array* a = doc["scalars"].as_array()) {
+    for (size_t i = a->size(); i-- > 0;)
+      if (named((*a)[i], classes)) a->erase(a->begin() + std::ptrdiff_t(i));
+    if (a->empty()) doc.erase("scalars");
+  }
+  auto strip_patch = [&](toml::node* n) {
+    toml::table* p = n ? n->as_table() : nullptr;
+    if (!p) return;
+    if (toml::table* ex = (*p)["excess_density"].as_table()) {
+      for (const std::string& c : classes) ex->erase(c);
+      if (ex->empty()) p->erase("excess_density");
+    }
+  };
+  if (toml::table* b = doc["boundary"].as_table())
+    for (auto&& [k, face] : *b) {
+      strip_patch(&face);
+      if (toml::table* ft = face.as_table())
+        if (toml::array* ps = (*ft)["patch"].as_array())
+          for (toml::node& p : *ps) strip_patch(&p);
+    }
+  if (particles) {
+    doc.erase("particles");
+  } else if (toml::array* a = doc["particles"]["injection"].as_array()) {
+    for (size_t i = a->size(); i-- > 0;)
+      if (named((*a)[i], injectors)) a->erase(a->begin() + std::ptrdiff_t(i));
+    if (toml::array* m = doc["particles"]["materials"].as_array())
+      for (size_t i = m->size(); i-- > 0;)
+        if (named((*m)[i], material)) m->erase(m->begin() + std::ptrdiff_t(i));
+  }
+}
+
 }  // namespace
 
 double rosin_rammler_moment(double d63, double spread, int k, double a, double b) {
@@ -93,9 +141,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   toml::table* st = doc["sediment_inflow"].as_table();
   if (!doc.contains("sediment_inflow")) return warnings;
   if (!st) throw ConfigError("key 'sediment_inflow': expected a table");
-  if (st->contains("generated")) {
-    if (st->get("generated")->value_or(false)) return warnings;  // a resolved configuration: expanded already
-  }
+  strip_generated(doc, *st);  // a resolved configuration: expanded again from the table as it is now
   TableReader r(*st, "sediment_inflow");
   const std::string face = r.choice("face", "x_lo", {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"});
   const double excess = r.real_required("excess_density", Range::positive());
@@ -233,6 +279,8 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   if (ex.empty()) patch->erase("excess_density");
 
   // The Lagrangian part: one inflow injector (one per coarse size of a table).
+  const bool made_particles = !coarse.empty() && !doc.contains("particles");
+  std::string made_material;
   if (!coarse.empty()) {
     toml::table& parts = table_of(doc, "particles", "particles");
     toml::array& mats = array_of(parts, "materials");
@@ -243,6 +291,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
     if (!mat) {
       if (r.has("material")) r.fail("material", "no material named \"" + material + "\" in [[particles.materials]]");
       mats.push_back(toml::table{{"name", material}, {"density", rho_s}});
+      made_material = material;
     } else if (std::abs((*mat)["density"].value_or(2650.0) - rho_s) > 1e-9 * rho_s) {
       r.fail("grain_density", "is " + num(rho_s) + " kg/m3 but the particles' material \"" + material + "\" has density " +
                                   num((*mat)["density"].value_or(2650.0)));
@@ -266,7 +315,14 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
       inj.push_back(std::move(t));
     }
   }
-  st->insert_or_assign("generated", true);
+  toml::array gen_classes, gen_injectors;
+  for (size_t i = 0; i < fines.size(); ++i) gen_classes.push_back(prefix + "_" + std::to_string(i + 1));
+  for (size_t k = 0; k < coarse.size(); ++k)
+    gen_injectors.push_back(coarse.size() == 1 ? std::string("coarse") : "coarse_" + std::to_string(k + 1));
+  st->insert_or_assign("generated_classes", std::move(gen_classes));
+  st->insert_or_assign("generated_injectors", std::move(gen_injectors));
+  if (made_particles) st->insert_or_assign("generated_particles", true);
+  else if (!made_material.empty()) st->insert_or_assign("generated_material", toml::array{made_material});
   return warnings;
 }
 

@@ -5,8 +5,10 @@
 //
 // expand_sediment_inflow rewrites the case document before it is parsed: it appends the
 // [[scalars]] classes, the patch's excess_density entries and the [[particles.injection]]
-// entries, and marks the table `generated = true` so that a resolved configuration (turbid check,
-// config.resolved.toml, a checkpoint's case.toml) is not expanded a second time.
+// entries, and records their names in the table (generated_classes, generated_injectors, ...):
+// a resolved configuration (turbid check, config.resolved.toml, a checkpoint's case.toml) is
+// expanded again from the table as it then is, the earlier entries removed first (a --set of a
+// sediment_inflow key on a restart takes effect).
 #include <string>
 #include <vector>
 

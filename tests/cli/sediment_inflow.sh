@@ -32,12 +32,12 @@ ex = d["boundary"]["x_lo"]["patch"][0]["excess_density"]
 assert set(ex) == set(names), ex
 inj = d["particles"]["injection"][0]
 assert inj["mode"] == "inflow" and inj["distribution"] == "rosin_rammler" and inj["d_min"] == 12e-6, inj
-assert inj["mass_rate"] > 0 and d["sediment_inflow"]["generated"] is True
+assert inj["mass_rate"] > 0 and d["sediment_inflow"]["generated_classes"] == names, d["sediment_inflow"]
 c_total = 0.01 / (2650 / 998.2 - 1)
 fine = sum(ex.values()) / (2650 / 998.2 - 1)
 assert abs(2650 * fine * 0.006 * 0.11 + inj["mass_rate"] - 2650 * c_total * 0.006 * 0.11) < 1e-15, "mass"
 PY
-# the resolved configuration checks again, unchanged (not expanded twice)
+# the resolved configuration checks again to itself (expanded anew, the earlier entries removed)
 grep -v '^#' rr.out > resolved.toml
 expect_status 0 "the resolved configuration is valid" -- "$TURBID" check resolved.toml
 grep -v '^#' "$WORK/out" | cmp -s - resolved.toml && pass "and resolves to itself" || fail "resolved configuration changes on a second check"

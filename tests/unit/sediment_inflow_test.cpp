@@ -86,9 +86,15 @@ TEST(SedimentInflow, RosinRammlerMassFluxPerSizeWhateverTheCut) {
       double fine_sum = 0;
       for (double v : p.scalar_values) fine_sum += kRhoS * v * kArea * kU;
       EXPECT_NEAR((fine_sum + coarse_sum) / M, 1.0, 1e-12);
-      // a resolved configuration is not expanded twice
+      // a resolved configuration expands to itself; a changed key in it takes effect
       toml::table again = doc;
       EXPECT_EQ(parse_config(again).scalars.size(), c.scalars.size());
+      EXPECT_EQ(to_toml_string(again), to_toml_string(doc));
+      again.at_path("sediment_inflow.d_cut").ref<double>() = 30e-6;
+      const Config moved = parse_config(again);
+      EXPECT_EQ(int(moved.scalars.size()), nf);
+      EXPECT_EQ(again["particles"]["injection"].as_array()->size(), 1u);
+      EXPECT_EQ(again["particles"]["injection"][0]["d_min"].value_or(0.0), 30e-6);
     }
   }
 }
