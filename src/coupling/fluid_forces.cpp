@@ -187,7 +187,7 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
   for (size_t i = 0; i < p.n_local; ++i) {
     const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
     const double rho_p = p.mass(i) / volume;
-    const double d = 2.0 * p.radius[i] / std::cbrt(static_cast<double>(p.weight[i]));  // a real particle's
+    const double d = p.real_diameter(i);  // a real particle's
     // The particle's place among the nodes, found once for every field read at it.
     const NodeBrackets b = brackets_at(*f.grid, *f.decomp, p.pos[i]);
     Vec3 uf = velocity_from(f, b);

@@ -60,13 +60,12 @@ size_t bed_cell(const Grid& g, const Vec3& x) {
 
 }  // namespace
 
-std::vector<double> particle_deposit_maps(const Simulation& sim, double bed_speed) {
+std::vector<double> particle_deposit_maps(const Simulation& sim, const std::vector<uint8_t>& bed) {
   const Grid& g = sim.grid;
   const DemSystem& dem = *sim.particles->dem;
   const size_t nb = dem.injected_mass_by_bin().size(), cells = size_t(g.nx) * size_t(g.nz);
   std::vector<double> map(nb * cells, 0.0);
   const ParticleStore& p = dem.particles();
-  const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
   const double area = g.dx * g.dz;
   for (size_t i = 0; i < p.n_local; ++i)
     if (const int b = dem.size_bin(i); b >= 0 && bed[i]) map[size_t(b) * cells + bed_cell(g, p.pos[i])] += p.mass(i) / area;
@@ -79,11 +78,11 @@ void write_particle_sample(const Simulation& sim, const std::string& run_dir, co
   const DemSystem& dem = *sim.particles->dem;
   const std::vector<double>& edges = dem.size_bin_edges();
   const size_t nb = dem.injected_mass_by_bin().size(), nx = size_t(g.nx), cells = nx * size_t(g.nz);
-  const std::vector<double> maps = particle_deposit_maps(sim, bed_speed);
+  const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
+  const std::vector<double> maps = particle_deposit_maps(sim, bed);
   // Suspended load per unit width per bin and x column.
   std::vector<double> qs(nb * nx, 0.0);
   const ParticleStore& p = dem.particles();
-  const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
   const double per_width = 1.0 / (g.dx * g.lz);
   const auto& materials = dem.settings().materials;
   for (size_t i = 0; i < p.n_local; ++i) {

@@ -34,8 +34,9 @@ struct ParticleBinBudget {  // global, kg per bin
 ParticleBinBudget particle_bin_budget(const DemSystem& dem, double bed_speed);  // collective
 
 // Deposit per bin as mass per bed area [kg/m2] on the global (x, z) bed cells, index
-// b * nx * nz + i + nx k (collective, every rank gets it).
-std::vector<double> particle_deposit_maps(const Simulation& sim, double bed_speed);
+// b * nx * nz + i + nx k, of the local particles flagged in `bed` (particles_on_bed; collective,
+// every rank gets it).
+std::vector<double> particle_deposit_maps(const Simulation& sim, const std::vector<uint8_t>& bed);
 
 // Writes RUN/samples/particle_deposit_<tag>.csv and particle_channel_<tag>.csv. Collective.
 void write_particle_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed);

@@ -70,7 +70,7 @@ void ParticleWriter::write(const ParticleStore& p, double time, const FluidRelax
         slip[3 * i + k] = s[k];
         drag[3 * i + k] = p.mass(i) * fluid->rate[i] * s[k];
       }
-      re[i] = nu > 0 ? norm(s) * 2 * p.radius[i] / std::cbrt(static_cast<double>(p.weight[i])) / nu : 0.0;
+      re[i] = nu > 0 ? norm(s) * p.real_diameter(i) / nu : 0.0;
     }
     point_data.push_back(make_array("fluid_velocity", "Float64", 3, uf));
     point_data.push_back(make_array("slip_velocity", "Float64", 3, slip));
