@@ -131,9 +131,13 @@ double rosin_rammler_moment(double d63, double spread, int k, double a, double b
   return 0.5 * h * sum;
 }
 
+double rosin_rammler_mass_moment(const RosinRammlerSize& s, int k, double a, double b) {
+  return rosin_rammler_moment(s.d63, s.spread, s.mass_basis ? k - 3 : k, a, b);
+}
+
 double rosin_rammler_mass_fraction(const RosinRammlerSize& s, double a, double b) {
   a = std::max(a, s.d_min), b = std::min(b, s.d_max);
-  return rosin_rammler_moment(s.d63, s.spread, 3, a, b) / rosin_rammler_moment(s.d63, s.spread, 3, s.d_min, s.d_max);
+  return rosin_rammler_mass_moment(s, 3, a, b) / rosin_rammler_mass_moment(s, 3, s.d_min, s.d_max);
 }
 
 std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
@@ -174,6 +178,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
     s.spread = r.real_required("spread", Range::positive());
     s.d_min = r.real_required("d_min", Range::positive());
     s.d_max = r.real_required("d_max", Range::positive());
+    s.mass_basis = r.choice("basis", "number", {"number", "mass"}) == "mass";
     if (!(s.d_max > s.d_min)) r.fail("d_max", "must exceed d_min (" + num(s.d_min) + " m)");
     range = "[" + num(s.d_min) + ", " + num(s.d_max) + "] m";
     const double hi = std::min(d_cut, s.d_max);
@@ -182,10 +187,10 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
       r.fail("fine_classes", "is 0, but " + num(fine_fraction) + " of the mass lies below d_cut = " + num(d_cut) + " m");
     if (fine_fraction > 0) {
       const auto e = edges(s.d_min, hi);
-      const double total = rosin_rammler_moment(s.d63, s.spread, 3, s.d_min, s.d_max);
+      const double total = rosin_rammler_mass_moment(s, 3, s.d_min, s.d_max);
       for (long i = 0; i < n_fine; ++i) {
-        const double m3 = rosin_rammler_moment(s.d63, s.spread, 3, e[size_t(i)], e[size_t(i) + 1]);
-        const double m5 = rosin_rammler_moment(s.d63, s.spread, 5, e[size_t(i)], e[size_t(i) + 1]);
+        const double m3 = rosin_rammler_mass_moment(s, 3, e[size_t(i)], e[size_t(i) + 1]);
+        const double m5 = rosin_rammler_mass_moment(s, 5, e[size_t(i)], e[size_t(i) + 1]);
         fines.push_back({std::sqrt(m5 / m3), m3 / total});
       }
     }
@@ -306,6 +311,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
         t.insert("spread", (*st)["spread"].value_or(0.0));
         t.insert("d_min", cj.d_min);
         t.insert("d_max", cj.d_max);
+        t.insert("basis", (*st)["basis"].value_or(std::string("number")));
       } else {
         t.insert("diameter", cj.d);
       }

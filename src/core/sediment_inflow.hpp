@@ -23,7 +23,11 @@ namespace turbid {
 // diameter. Composite Gauss-Legendre in ln d (relative error ~1e-15).
 double rosin_rammler_moment(double d63, double spread, int k, double a, double b);
 
-// The d^3-weighted (mass) fraction of [a, b] in the distribution truncated to [d_min, d_max].
+// int_a^b d^k dm over the mass measure of s: the number density's moment k of a number basis,
+// the moment k - 3 of a mass basis (dm = dF).
+double rosin_rammler_mass_moment(const RosinRammlerSize& s, int k, double a, double b);
+
+// The mass fraction of [a, b] in the distribution truncated to [d_min, d_max].
 double rosin_rammler_mass_fraction(const RosinRammlerSize& s, double a, double b);
 
 // Expands doc's [sediment_inflow] (nothing without one); returns warnings (a d_cut outside the

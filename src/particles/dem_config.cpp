@@ -42,8 +42,8 @@ SizeDistribution read_size(TableReader& t) {
     if (n.mean < d_min || n.mean > d_max) t.fail("mean", "must lie in [d_min, d_max]");
     return n;
   }
-  return RosinRammlerSize{t.real("d63", 0.5 * (d_min + d_max), Range::positive()),
-                          t.real("spread", 2.0, Range::positive()), d_min, d_max};
+  const double d63 = t.real("d63", 0.5 * (d_min + d_max), Range::positive()), spread = t.real("spread", 2.0, Range::positive());
+  return make_rosin_rammler(d63, spread, d_min, d_max, t.choice("basis", "number", {"number", "mass"}) == "mass");
 }
 
 double min_diameter(const SizeDistribution& s) {

@@ -37,12 +37,9 @@ Vec3 Injector::random_position(double r) {
 
 std::vector<Candidate> Injector::due(double t_prev, double t) {
   std::vector<Candidate> out;
-  const double d_top = max_diameter(spec_.size);
   auto draw = [&] {
-    double d = sample_diameter(spec_.size, rng_);
-    // Equal parcels: the mass-weighted distribution, by rejection.
-    if (spec_.parcel_diameter > 0)
-      while (rng_.uniform() * d_top * d_top * d_top >= d * d * d) d = sample_diameter(spec_.size, rng_);
+    // Equal parcels: the mass-weighted distribution.
+    const double d = spec_.parcel_diameter > 0 ? sample_mass_weighted(spec_.size, rng_) : sample_diameter(spec_.size, rng_);
     out.push_back({simulated_radius(d), spec_.velocity, static_cast<float>(weight(d))});
     return d;
   };

@@ -19,7 +19,7 @@ namespace {
 // samples must match the truncated analytic CDF (F(d) - F(dmin)) / (F(dmax) - F(dmin)) within
 // the Kolmogorov-Smirnov 99.9 % band 1.95/sqrt(N) = 0.014, and all samples lie in the bounds.
 TEST(DemSetup, RosinRammlerMatchesItsCdf) {
-  RosinRammlerSize rr{80e-6, 2.0, 12e-6, 200e-6};
+  RosinRammlerSize rr = make_rosin_rammler(80e-6, 2.0, 12e-6, 200e-6, false);
   Rng rng(11);
   std::vector<double> d(20000);
   for (auto& x : d) x = rr.sample(rng);
@@ -31,6 +31,48 @@ TEST(DemSetup, RosinRammlerMatchesItsCdf) {
   for (size_t i = 0; i < d.size(); ++i)
     ks = std::max(ks, std::fabs((rr.cdf(d[i]) - f0) / (f1 - f0) - (i + 0.5) / d.size()));
   EXPECT_LT(ks, 1.95 / std::sqrt(20000.0));
+}
+
+// A Rosin-Rammler by mass (basis = "mass", d63 = 12 um, n = 0.7 on [1, 200] um: F is the mass
+// fraction passing): 20000 draws of a unit of mass follow F, and 20000 grains follow the number
+// CDF, the integral of F'(d) / d^3 (here by the trapezoid rule on 200 000 log-spaced points,
+// independent of the library's table), both within the Kolmogorov-Smirnov 99.9 % band 0.014.
+TEST(DemSetup, RosinRammlerByMassDrawsMassAndGrains) {
+  const double lo = 1e-6, hi = 200e-6;
+  const RosinRammlerSize rr = make_rosin_rammler(12e-6, 0.7, lo, hi, true);
+  const SizeDistribution dist = rr;
+  Rng rng(3);
+  const size_t n = 20000;
+  std::vector<double> by_mass(n), grains(n);
+  for (auto& x : by_mass) x = sample_mass_weighted(dist, rng);
+  for (auto& x : grains) x = sample_diameter(dist, rng);
+  std::sort(by_mass.begin(), by_mass.end());
+  std::sort(grains.begin(), grains.end());
+  EXPECT_GE(grains.front(), lo * (1 - 1e-12));
+  EXPECT_LE(grains.back(), hi * (1 + 1e-12));
+  const double f0 = rr.cdf(lo), f1 = rr.cdf(hi);
+  double ks = 0;
+  for (size_t i = 0; i < n; ++i) ks = std::max(ks, std::fabs((rr.cdf(by_mass[i]) - f0) / (f1 - f0) - (i + 0.5) / n));
+  EXPECT_LT(ks, 1.95 / std::sqrt(double(n)));
+  const int m = 200000;
+  std::vector<double> ld(m + 1), cum(m + 1, 0.0);
+  auto density = [&](double l) {  // dN / d(ln d)
+    const double d = std::exp(l), x = std::pow(d / 12e-6, 0.7);
+    return 0.7 * x * std::exp(-x) / (d * d * d);
+  };
+  for (int k = 0; k <= m; ++k) ld[size_t(k)] = std::log(lo) + (std::log(hi) - std::log(lo)) * k / m;
+  for (int k = 1; k <= m; ++k)
+    cum[size_t(k)] = cum[size_t(k) - 1] + 0.5 * (density(ld[size_t(k) - 1]) + density(ld[size_t(k)])) * (ld[1] - ld[0]);
+  ks = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double t = (std::log(grains[i]) - ld[0]) / (ld[1] - ld[0]);
+    const size_t k = std::min(size_t(t), size_t(m) - 1);
+    const double c = (cum[k] + (t - double(k)) * (cum[k + 1] - cum[k])) / cum.back();
+    ks = std::max(ks, std::fabs(c - (i + 0.5) / n));
+  }
+  EXPECT_LT(ks, 1.95 / std::sqrt(double(n)));
+  // most grains are fine: the number median lies well below the mass median (12 um x ln2^(1/0.7))
+  EXPECT_LT(grains[n / 2], 0.5 * by_mass[n / 2]);
 }
 
 // Normal and uniform sizes: sample mean within 4 standard errors of the (truncated) mean.
@@ -146,7 +188,7 @@ TEST(DemSetup, MassRateInjection) {
 TEST(DemSetup, EqualParcelsKeepTheNumberDistribution) {
   InjectorSpec j;
   j.hi = {0.1, 0.1, 0.1};
-  const RosinRammlerSize rr{80e-6, 2.0, 12e-6, 200e-6};
+  const RosinRammlerSize rr = make_rosin_rammler(80e-6, 2.0, 12e-6, 200e-6, false);
   j.size = rr;
   j.parcel_diameter = 1.5e-3;
   j.density = 2650;

@@ -99,6 +99,34 @@ TEST(SedimentInflow, RosinRammlerMassFluxPerSizeWhateverTheCut) {
   }
 }
 
+// A Rosin-Rammler by mass (basis = "mass": F is the mass fraction passing): each class carries
+// F(b) - F(a) of the whole, settles as the d of its bin's mean Stokes velocity, sqrt(int d^2 dF /
+// int dF), and the injector keeps the basis.
+TEST(SedimentInflow, RosinRammlerByMass) {
+  const double M = kRhoS * kExcess / (kRhoS / kRhoW - 1) * kArea * kU;
+  const double d63 = 12e-6, n = 0.7, lo = 1e-6, hi = 200e-6, d_cut = 12e-6;
+  auto F = [&](double d) { return 1 - std::exp(-std::pow(d / d63, n)); };
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "excess_density = %.17g\ndistribution = \"rosin_rammler\"\nbasis = \"mass\"\nd63 = %.17g\n"
+                "spread = %.17g\nd_min = %.17g\nd_max = %.17g\nfine_classes = 2\nparcel_diameter = 2e-3\n",
+                kExcess, d63, n, lo, hi);
+  toml::table doc = toml::parse(case_text(buf));
+  const Config c = parse_config(doc);
+  ASSERT_EQ(c.scalars.size(), 2u);
+  const Patch& p = c.faces[0].patches.at(0);
+  const double whole = F(hi) - F(lo);
+  for (int i = 0; i < 2; ++i) {
+    const double a = lo * std::pow(d_cut / lo, i / 2.0), b = lo * std::pow(d_cut / lo, (i + 1) / 2.0);
+    EXPECT_NEAR(kRhoS * p.scalar_values[size_t(i)] * kArea * kU / (M * (F(b) - F(a)) / whole), 1.0, 1e-10);
+    const double d_eq = d63 * std::sqrt(moment(d63, n, 2, a, b) / moment(d63, n, 0, a, b));
+    EXPECT_NEAR(c.scalars[size_t(i)].diameter / d_eq, 1.0, 1e-10);
+  }
+  const toml::table& inj = *doc["particles"]["injection"][0].as_table();
+  EXPECT_EQ(inj["basis"].value_or(std::string()), "mass");
+  EXPECT_NEAR(inj["mass_rate"].value_or(0.0) / (M * (F(hi) - F(d_cut)) / whole), 1.0, 1e-10);
+}
+
 TEST(SedimentInflow, TableSplitsSizesAtTheCut) {
   const std::vector<double> d = {3e-6, 6e-6, 10e-6, 20e-6, 50e-6, 100e-6}, m = {0.1, 0.15, 0.2, 0.25, 0.2, 0.1};
   toml::table doc = toml::parse(case_text(
