@@ -444,9 +444,12 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   }
   double c_edge = 0.0;  // top of the current for the depth averages (sediment_diagnostics.hpp)
   for (double r : ref) c_edge += cfg.front_threshold * r;
+  const bool settling_classes = !sim.sediment.settling.empty();
   auto sample = [&](const std::string& tag) {
     if (fluid) write_sediment_sample(sim, dir, tag, c_edge);
     if (fluid && n_bins > 0) write_particle_sample(sim, dir, tag, cfg.particle_bed_speed);
+    if (fluid && dem) write_particle_positions(sim, dir, tag, cfg.particle_bed_speed);
+    if (fluid && (settling_classes || dem)) write_bed_sample(sim, dir, tag, cfg.particle_bed_speed, cfg.bed_porosity);
   };
 
   double front = cfg.front_origin;
@@ -767,6 +770,40 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
       bj << "}";
       js.add_raw("particle_budget", bj.str());
       js.add("particle_budget_relative_error", pb.relative_error());
+      // The whole sediment in kg, the grain classes (volume x grain density) and the particles
+      // together: initial + inflow = suspended + bed + out, each phase to round-off.
+      double m[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // initial, inflow, classes: suspended, bed, out; particles: suspended, bed, out
+      bool grains = false;
+      for (size_t s = 0; s < cfg.scalars.size(); ++s) {
+        const ScalarConfig& sc = cfg.scalars[s];
+        if (!(sc.diameter > 0)) continue;
+        grains = true;
+        const auto b = global_budget(int(s));
+        const double rho = sc.grain_density;
+        m[0] += rho * initial_inventory[s];
+        m[1] += rho * b[0];
+        m[2] += rho * scalar_inventory(sim, int(s));
+        m[3] += rho * b[4];
+        m[4] += rho * b[1];
+      }
+      for (size_t b = 0; b < n_bins; ++b) {
+        m[1] += pb.injected[b];
+        m[5] += pb.suspended[b];
+        m[6] += pb.bed[b];
+        m[7] += pb.removed[b];
+      }
+      if (grains) {
+        const double in = m[0] + m[1], err = std::abs(in - m[2] - m[3] - m[4] - m[5] - m[6] - m[7]) / in;
+        std::ostringstream mj;
+        mj << "{\"initial\": " << json_number(m[0], 12) << ", \"inflow\": " << json_number(m[1], 12)
+           << ", \"classes_suspended\": " << json_number(m[2], 12) << ", \"classes_bed\": " << json_number(m[3], 12)
+           << ", \"classes_outflow\": " << json_number(m[4], 12) << ", \"particles_suspended\": " << json_number(m[5], 12)
+           << ", \"particles_bed\": " << json_number(m[6], 12) << ", \"particles_removed\": " << json_number(m[7], 12)
+           << ", \"relative_error\": " << json_number(err, 4) << "}";
+        js.add_raw("sediment_mass_budget", mj.str());
+        log.info("sediment (classes and particles, kg): in %.6g = suspended %.6g + %.6g, bed %.6g + %.6g, out %.6g + %.6g; "
+                 "closes to %.2g\n", in, m[2], m[5], m[3], m[6], m[4], m[7], err);
+      }
     }
     if (t.removed > 0)
       log.info("particles: %ld left the domain through open faces (%.4g kg), counted in summary.json\n", t.removed,

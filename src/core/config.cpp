@@ -360,6 +360,7 @@ Config parse_config(toml::table& doc) {
         if (!(c.particle_bins[q - 1] < c.particle_bins[q])) d.fail("particle_bins", "edges must increase strictly");
     }
     if (root.has("particles")) c.particle_bed_speed = d.real("particle_bed_speed", 1e-3, Range::positive());
+    c.bed_porosity = d.real("bed_porosity", 0.4, Range{0.0, 1.0, true, false});
     d.finish();
   }
   {

@@ -106,6 +106,7 @@ struct Config {
   std::vector<double> sample_times;      // times of the sediment samples (deposit maps, Q_s, profiles) [s]
   std::vector<double> particle_bins;     // edges of the particles' size bins (real diameter) [m]; empty: none
   double particle_bed_speed = 1e-3;      // a particle slower than this, touching a wall or another, is on the bed [m/s]
+  double bed_porosity = 0.4;             // of the bed, for its thickness from the deposited mass
   // [output]
   double output_interval = 0.1;    // timeseries rows [s]
   double snapshot_interval = 0.0;  // field snapshots [s], 0: only at the end

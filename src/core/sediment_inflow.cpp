@@ -157,6 +157,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   const std::string law = r.choice("settling_law", "stokes", {"stokes", "schiller_naumann", "ferguson_church"});
   const bool has_diff = r.has("diffusivity");
   const double diffusivity = has_diff ? r.real("diffusivity", 0.0, Range::nonnegative()) : 0.0;
+  const bool erosion = r.boolean("erosion", false);
   const double parcel_d = r.has("parcel_diameter") ? r.real("parcel_diameter", 0.0, Range::positive()) : 0.0;
   const bool has_interval = r.has("interval");
   const double interval = has_interval ? r.real("interval", 0.0, Range::positive()) : 0.0;
@@ -277,6 +278,7 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
     if (ex.contains(name)) r.fail("name", "the generated class \"" + name + "\" is in " + patch_key + ".excess_density already");
     toml::table sc{{"name", name}, {"diameter", fines[i].diameter}, {"grain_density", rho_s}, {"settling_law", law}};
     if (has_diff) sc.insert("diffusivity", diffusivity);
+    if (erosion) sc.insert("erosion", true);
     scalars.push_back(std::move(sc));
     ex.insert(name, excess * fines[i].fraction);
   }

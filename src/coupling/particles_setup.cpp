@@ -140,6 +140,7 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   if (fp.volume_filtered && fp.coupling != "two_way" && fp.coupling != "four_way")
     d.fail("volume_filtered", "needs coupling = \"two_way\" or \"four_way\" (the water must feel the particles), not \"" +
                                   fp.coupling + "\"");
+  const bool join = d.boolean("join_bed", true);
   s.dt = d.real("dt", 0.0, Range::nonnegative());
   fp.dem.t_end = c.t_end;
   fp.body_force = {c.body_force[0], c.body_force[1], c.body_force[2]};
@@ -210,6 +211,8 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
     }
   }
   d.finish();
+  fp.join_bed = join && !fp.dem.injectors.empty() && fp.coupling != "none" &&
+                std::any_of(c.scalars.begin(), c.scalars.end(), [](const ScalarConfig& sc) { return sc.erosion; });
   dem_time_step(fp.dem, "particles.dt");
   warn_outside_validity(fp, c);
   return fp;
@@ -298,6 +301,14 @@ std::unique_ptr<ParticleSystem> make_flow_particles(const FlowParticles& fp, con
   ps->dem = std::make_unique<DemSystem>(std::move(part), s);
   for (const InjectorSpec& j : fp.dem.injectors) ps->dem->add_injector(j);
   ps->kernel_variance = kernel_filter_variance(fp.kernel_width);
+  if (fp.join_bed) {  // the real sizes the injectors can bring
+    double lo = 1e300, hi = 0;
+    for (const InjectorSpec& j : fp.dem.injectors) {
+      lo = std::min(lo, min_diameter(j.size));
+      hi = std::max(hi, max_diameter(j.size));
+    }
+    ps->bed = make_shared_bed(lo, hi);
+  }
   return ps;
 }
 

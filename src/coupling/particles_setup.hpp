@@ -25,6 +25,7 @@
 #include "core/config.hpp"
 #include "core/grid.hpp"
 #include "coupling/plug_model.hpp"
+#include "coupling/shared_bed.hpp"
 #include "coupling/fluid_forces.hpp"
 #include "flow/projection.hpp"
 #include "flow/state.hpp"
@@ -60,6 +61,9 @@ struct FlowParticles {
   // The volume-filtered equations (two- and four-way): the fluid fraction enters the water's
   // continuity and its exchange term, and the particles feel the water's pressure gradient.
   bool volume_filtered = false;
+  // One bed with the eroding Eulerian classes (coupling/shared_bed.hpp): particles.join_bed and
+  // a class with erosion and an injector.
+  bool join_bed = false;
   Vec3 body_force{0, 0, 0};  // domain.body_force: the mean pressure gradient the particles feel too
 };
 
@@ -117,6 +121,9 @@ struct ParticleSystem {
   // alone) and its work field.
   double kernel_variance = 0.0;
   Field kernel_scratch;
+  // The particles at rest as part of the eroding classes' bed (FlowParticles::join_bed; bins
+  // empty otherwise), gathered by the fluid step (solver/step.cpp).
+  SharedBed bed;
   ParticleSystem() = default;
   ParticleSystem(const ParticleSystem&) = delete;
   ParticleSystem& operator=(const ParticleSystem&) = delete;

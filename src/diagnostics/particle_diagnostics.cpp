@@ -125,4 +125,89 @@ void write_particle_sample(const Simulation& sim, const std::string& run_dir, co
   }
 }
 
+namespace {
+
+// Every particle's x, y, z, real diameter, age and bed flag, gathered on rank 0 (empty elsewhere).
+std::vector<double> gather_particles(const Simulation& sim, const std::vector<uint8_t>& bed) {
+  const ParticleStore& p = sim.particles->dem->particles();
+  constexpr int kCols = 6;
+  std::vector<double> mine;
+  mine.reserve(kCols * p.n_local);
+  for (size_t i = 0; i < p.n_local; ++i)
+    mine.insert(mine.end(), {p.pos[i].x, p.pos[i].y, p.pos[i].z, p.real_diameter(i), sim.st.time - p.t_inject[i],
+                             bed[i] ? 1.0 : 0.0});
+  const MPI_Comm comm = sim.decomp.comm;
+  int ranks = 1, n = int(mine.size());
+  MPI_Comm_size(comm, &ranks);
+  std::vector<int> counts(static_cast<size_t>(ranks)), offsets(static_cast<size_t>(ranks), 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  for (size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(sim.decomp.rank == 0 ? size_t(offsets.back() + counts.back()) : 0);
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, comm);
+  return all;
+}
+
+}  // namespace
+
+void write_particle_positions(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed) {
+  const std::vector<double> all = gather_particles(sim, particles_on_bed(*sim.particles->dem, bed_speed));
+  if (sim.decomp.rank != 0) return;
+  std::ostringstream o;
+  o.precision(7);
+  o << "# t = " << sim.st.time << " s, tag " << tag << "; age: time since injection [s]; bed: 1 on the bed\n";
+  o << "x,y,z,diameter,age,bed\n";
+  for (size_t q = 0; q + 5 < all.size(); q += 6)
+    o << all[q] << "," << all[q + 1] << "," << all[q + 2] << "," << all[q + 3] << "," << all[q + 4] << ","
+      << int(all[q + 5]) << "\n";
+  const std::string dir = run_dir + "/samples";
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/particles_" + tag + ".csv", o.str());
+}
+
+void write_bed_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed,
+                      double porosity) {
+  const Grid& g = sim.grid;
+  const size_t cells = size_t(g.nx) * size_t(g.nz);
+  // mass per area of the classes, of the particles; solid volume per area of each
+  std::vector<double> mass_c(cells, 0.0), vol_c(cells, 0.0), part(2 * cells, 0.0);
+  for (size_t s = 0; s < sim.cfg.scalars.size(); ++s) {
+    if (sim.st.deposit[s].empty()) continue;
+    const std::vector<double> m = deposit_map(sim, int(s));
+    for (size_t q = 0; q < cells; ++q) {
+      mass_c[q] += m[q];
+      vol_c[q] += m[q] / sim.cfg.scalars[s].grain_density;
+    }
+  }
+  if (sim.particles) {
+    const DemSystem& dem = *sim.particles->dem;
+    const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
+    const ParticleStore& p = dem.particles();
+    const auto& materials = dem.settings().materials;
+    const double area = g.dx * g.dz;
+    for (size_t i = 0; i < p.n_local; ++i) {
+      if (!bed[i]) continue;
+      const size_t q = bed_cell(g, p.pos[i]);
+      part[q] += p.mass(i) / area;
+      part[cells + q] += p.mass(i) / materials[size_t(p.material[i])].density / area;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, part.data(), int(part.size()), MPI_DOUBLE, MPI_SUM, sim.decomp.comm);
+  }
+  if (sim.decomp.rank != 0) return;
+  std::ostringstream o;
+  o.precision(9);
+  o << "# t = " << sim.st.time << " s, tag " << tag << "; mass per bed area [kg/m2], thickness [m] at porosity "
+    << porosity << "\nx,z,mass_classes,mass_particles,thickness_classes,thickness_particles,thickness\n";
+  const double solid = 1.0 - porosity;
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) {
+      const size_t q = size_t(i) + size_t(g.nx) * size_t(k);
+      const double tc = vol_c[q] / solid, tp = part[cells + q] / solid;
+      o << g.x_centre(i) << "," << g.z_centre(k) << "," << mass_c[q] << "," << part[q] << "," << tc << "," << tp << ","
+        << tc + tp << "\n";
+    }
+  const std::string dir = run_dir + "/samples";
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/bed_" + tag + ".csv", o.str());
+}
+
 }  // namespace turbid

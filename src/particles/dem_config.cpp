@@ -46,15 +46,6 @@ SizeDistribution read_size(TableReader& t) {
   return make_rosin_rammler(d63, spread, d_min, d_max, t.choice("basis", "number", {"number", "mass"}) == "mass");
 }
 
-double min_diameter(const SizeDistribution& s) {
-  return std::visit(
-      [](const auto& d) {
-        if constexpr (requires { d.d_min; }) return d.d_min;
-        else return d.d;
-      },
-      s);
-}
-
 }  // namespace
 
 void read_dem_models(TableReader& d, DemCase& c) {

@@ -75,5 +75,13 @@ double sample_mass_weighted(const SizeDistribution& s, Rng& r);
 inline double max_diameter(const SizeDistribution& s) {
   return std::visit([](const auto& d) { return d.max(); }, s);
 }
+inline double min_diameter(const SizeDistribution& s) {
+  return std::visit(
+      [](const auto& d) {
+        if constexpr (requires { d.d_min; }) return d.d_min;
+        else return d.d;
+      },
+      s);
+}
 
 }  // namespace turbid

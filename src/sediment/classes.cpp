@@ -51,8 +51,8 @@ SedimentModel make_sediment_model(const Config& c, const Field& like, int nx, in
   }
   if (!m.eroding.empty()) m.deposit_total.assign(ncol, 0.0);
   // (a settling scalar without a diameter has no place in the size distribution: then none)
-  m.mixed_bed = !m.eroding.empty() && m.settling.size() > 1 &&
-                std::all_of(m.settling.begin(), m.settling.end(), [&](int s) { return c.scalars[s].diameter > 0.0; });
+  m.all_diameters = std::all_of(m.settling.begin(), m.settling.end(), [&](int s) { return c.scalars[s].diameter > 0.0; });
+  m.mixed_bed = !m.eroding.empty() && m.settling.size() > 1 && m.all_diameters;
   for (int s : m.settling) m.settling_diameter.push_back(c.scalars[s].diameter);
   m.bed_mixture_factor.assign(ns, {});
   if (ns > 1) m.mixture.assign(1, Field(like.nx, like.ny, like.nz, like.ng));

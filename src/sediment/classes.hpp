@@ -46,6 +46,7 @@ struct SedimentModel {
   BedSizes bed_sizes;
   std::vector<std::vector<double>> bed_mixture_factor;  // per scalar (eroding ones), per column
   bool mixed_bed = false;
+  bool all_diameters = false;  // every settling class has a diameter (a size distribution exists)
 };
 
 // Sets up the classes and the work arrays for a local block of nx x nz bed columns and fields

@@ -159,21 +159,33 @@ void erosion_fluxes(Simulation& sim, double dt, bool first_stage) {
   SedimentModel& sed = sim.sediment;
   FlowState& st = sim.st;
   bed_shear_velocity(sim.grid, sim.ext, st.u, st.w, sim.cfg.nu, sed.ustar);
+  // The particles at rest are bed too (coupling/shared_bed.hpp), as the DEM advance of this
+  // step left them, held over the stages.
+  SharedBed* pbed = sim.particles && !sim.particles->bed.diameter.empty() ? &sim.particles->bed : nullptr;
+  if (pbed && first_stage) gather_particle_bed(*sim.particles->dem, sim.grid, sim.decomp, sim.cfg.particle_bed_speed, *pbed);
   std::fill(sed.deposit_total.begin(), sed.deposit_total.end(), 0.0);
   for (int s : sed.settling)
     for (std::size_t q = 0; q < sed.deposit_total.size(); ++q) sed.deposit_total[q] += st.deposit[s][q];
+  if (pbed)
+    for (std::size_t q = 0; q < sed.deposit_total.size(); ++q) sed.deposit_total[q] += pbed->total[q];
   // The deposit's size distribution (straining and hiding of a mixed bed) from the deposit at
   // the start of the step, held over its stages like the SGS viscosity: it changes on the time
   // scale of deposition, not of one step.
-  if (sed.mixed_bed && first_stage) {
+  const bool sizes = sed.mixed_bed || (pbed && sed.all_diameters);
+  if (sizes && first_stage) {
     std::vector<const std::vector<double>*> deposits;
+    std::vector<double> diameters = sed.settling_diameter;
     for (int s : sed.settling) deposits.push_back(&st.deposit[s]);
-    bed_surface_sizes(sed.settling_diameter, deposits, sed.bed_sizes);
+    if (pbed) {
+      diameters.insert(diameters.end(), pbed->diameter.begin(), pbed->diameter.end());
+      for (const std::vector<double>& v : pbed->volume) deposits.push_back(&v);
+    }
+    bed_surface_sizes(diameters, deposits, sed.bed_sizes);
     for (int s : sed.eroding) mixture_factors(sed.erosion_params[s], sed.bed_sizes, sed.bed_mixture_factor[s]);
   }
   for (int s : sed.eroding)
     erosion_flux(sed.erosion_params[s], sed.ustar, st.deposit[s], sed.deposit_total, dt, sed.erosion[s],
-                 sed.mixed_bed ? &sed.bed_mixture_factor[s] : nullptr);
+                 sizes ? &sed.bed_mixture_factor[s] : nullptr);
 }
 
 // The momentum tendencies (sim.fu, fv, fw) and every scalar's stage value, with its boundary
