@@ -184,12 +184,25 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
     range = "[" + num(s.d_min) + ", " + num(s.d_max) + "] m";
     const double hi = std::min(d_cut, s.d_max);
     fine_fraction = d_cut > s.d_min ? rosin_rammler_mass_fraction(s, s.d_min, hi) : 0.0;
-    if (fine_fraction > 0 && n_fine == 0)
+    // The classes' bins: fine_edges as given, or fine_classes log-spaced bins of [d_min, cut].
+    std::vector<double> e;
+    if (r.has("fine_edges")) {
+      e = r.reals("fine_edges", {}, 0, Range::positive());
+      if (e.size() < 2) r.fail("fine_edges", "needs at least two edges (one class)");
+      for (size_t i = 1; i < e.size(); ++i)
+        if (!(e[i] > e[i - 1])) r.fail("fine_edges", "must increase strictly");
+      if (std::abs(e.front() / s.d_min - 1) > 1e-9 || std::abs(e.back() / hi - 1) > 1e-9)
+        r.fail("fine_edges", "must run from d_min = " + num(s.d_min) + " m to min(d_cut, d_max) = " + num(hi) +
+                                 " m, not [" + num(e.front()) + ", " + num(e.back()) + "] m");
+      e.front() = s.d_min, e.back() = hi;
+    } else if (n_fine > 0 && hi > s.d_min) {
+      e = edges(s.d_min, hi);
+    }
+    if (fine_fraction > 0 && e.empty())
       r.fail("fine_classes", "is 0, but " + num(fine_fraction) + " of the mass lies below d_cut = " + num(d_cut) + " m");
     if (fine_fraction > 0) {
-      const auto e = edges(s.d_min, hi);
       const double total = rosin_rammler_mass_moment(s, 3, s.d_min, s.d_max);
-      for (long i = 0; i < n_fine; ++i) {
+      for (size_t i = 0; i + 1 < e.size(); ++i) {
         const double m3 = rosin_rammler_mass_moment(s, 3, e[size_t(i)], e[size_t(i) + 1]);
         const double m5 = rosin_rammler_mass_moment(s, 5, e[size_t(i)], e[size_t(i) + 1]);
         fines.push_back({std::sqrt(m5 / m3), m3 / total});

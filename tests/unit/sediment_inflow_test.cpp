@@ -122,6 +122,14 @@ TEST(SedimentInflow, RosinRammlerByMass) {
     const double d_eq = d63 * std::sqrt(moment(d63, n, 2, a, b) / moment(d63, n, 0, a, b));
     EXPECT_NEAR(c.scalars[size_t(i)].diameter / d_eq, 1.0, 1e-10);
   }
+  // explicit class edges: each class holds its bin's F difference
+  toml::table doc2 = toml::parse(case_text(std::string(buf) + "fine_edges = [1e-6, 3e-6, 12e-6]\n"));
+  const Config c2 = parse_config(doc2);
+  ASSERT_EQ(c2.scalars.size(), 2u);
+  const double e2[3] = {1e-6, 3e-6, 12e-6};
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(kRhoS * c2.faces[0].patches.at(0).scalar_values[size_t(i)] * kArea * kU /
+                    (M * (F(e2[i + 1]) - F(e2[i])) / whole), 1.0, 1e-10);
   const toml::table& inj = *doc["particles"]["injection"][0].as_table();
   EXPECT_EQ(inj["basis"].value_or(std::string()), "mass");
   EXPECT_NEAR(inj["mass_rate"].value_or(0.0) / (M * (F(hi) - F(d_cut)) / whole), 1.0, 1e-10);
@@ -162,6 +170,12 @@ TEST(SedimentInflow, BadInputNamesTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\nfine_classes = 0\n")
                 .find("sediment_inflow.fine_classes"),
+            std::string::npos);
+  EXPECT_NE(error_of("excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\nfine_edges = [3e-6, 12e-6]\n")
+                .find("sediment_inflow.fine_edges"),
+            std::string::npos);
+  EXPECT_NE(error_of("excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\nbasis = \"volume\"\n")
+                .find("sediment_inflow.basis"),
             std::string::npos);
   toml::table doc = toml::parse(case_text("excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\nd_cut = 1e-3\n"));
   const Config c = parse_config(doc);
