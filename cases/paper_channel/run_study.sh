@@ -37,33 +37,8 @@ case $RES in
   *) echo "usage: $0 [coarse|paper] [OUTPUT_DIR] [-- extra turbid options]" >&2; exit 2 ;;
 esac
 mkdir -p "$OUT"
-run_status() {  # the status a run's summary.json records ("" without one)
-  [ -f "$1/summary.json" ] && /usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1])).get('status', ''))" \
-    "$1/summary.json" || true
-}
-run_one() {
-  local name=$1; shift
-  local dir=$OUT/$name status resume=() verb=start
-  status=$(run_status "$dir")
-  case $status in
-    finished) echo "skip  $name (finished; remove $dir to run it again)"; return 0 ;;
-    blow-up) echo "FAILED $name earlier (blow-up, see $OUT/$name.log); remove $dir to run it again"; return 1 ;;
-  esac
-  if [ -f "$dir/checkpoint/rank_0000.bin" ] || [ -f "$dir/checkpoint.old/rank_0000.bin" ]; then
-    resume=(--restart "$dir/checkpoint"); verb=resume
-  fi
-  local cmd=("$TURBID" run "$HERE/case.toml" --output "$dir" --overwrite -q "${GRID[@]}" "$@" "${EXTRA[@]}" "${resume[@]}")
-  [ "$NP" -gt 1 ] && cmd=($MPIEXEC -n "$NP" "${cmd[@]}")
-  echo "$verb $name"
-  [ $verb = start ] && : > "$OUT/$name.log"
-  "${cmd[@]}" >> "$OUT/$name.log" 2>&1 || true
-  status=$(run_status "$dir")
-  case $status in
-    finished) echo "done  $name" ;;
-    interrupted) echo "stopped $name at its checkpoint (the same command continues it)"; return 1 ;;
-    *) echo "FAILED $name (see $OUT/$name.log)"; return 1 ;;
-  esac
-}
+# run_status, run_one: scripts/study_runs.sh (reads HERE, OUT, TURBID, GRID, EXTRA, NP, MPIEXEC).
+source "$ROOT/scripts/study_runs.sh"
 # Ctrl-C reaches every run, which writes its checkpoint and stops: wait for them.
 trap 'echo "interrupted: the runs write their checkpoints; the same command continues the study" >&2; wait; exit 130' INT
 START=$(date +%s)

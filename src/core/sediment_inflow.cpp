@@ -298,6 +298,16 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   if (scalars.empty()) doc.erase("scalars");
   if (ex.empty()) patch->erase("excess_density");
 
+  // All of it Eulerian: a [particles] section with no injector of its own has nothing to carry.
+  if (coarse.empty() && doc.contains("particles")) {
+    const toml::array* own = doc["particles"]["injection"].as_array();
+    if (!own || own->empty()) {
+      doc.erase("particles");
+      if (toml::table* dg = doc["diagnostics"].as_table())
+        for (const char* k : {"particle_bins", "particle_bed_speed"}) dg->erase(k);
+      warnings.push_back("sediment_inflow: no sediment above d_cut, so no particles: the [particles] section (no injector of its own) and the particle diagnostics are left out");
+    }
+  }
   // The Lagrangian part: one inflow injector (one per coarse size of a table).
   const bool made_particles = !coarse.empty() && !doc.contains("particles");
   std::string made_material;

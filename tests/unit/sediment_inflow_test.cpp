@@ -2,6 +2,7 @@
 // Lagrangian inflow injector keeps the inflow's mass flux of every size (issue 25).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -182,6 +183,15 @@ TEST(SedimentInflow, BadInputNamesTheKey) {
   ASSERT_FALSE(c.warnings.empty());
   EXPECT_NE(c.warnings[0].find("all the sediment is Eulerian"), std::string::npos);
   EXPECT_FALSE(doc.contains("particles"));
+  // a [particles] section without an injector of its own goes with the particles
+  toml::table doc2 = toml::parse(case_text("excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\n"
+                                           "d_cut = 1e-3\n[particles]\ncoupling = \"four_way\"\n[[particles.materials]]\n"
+                                           "name = \"quartz\"\ndensity = 2650.0\n[diagnostics]\nparticle_bins = [1e-5, 2e-4]\n"));
+  const Config c2 = parse_config(doc2);
+  EXPECT_FALSE(doc2.contains("particles"));
+  EXPECT_TRUE(c2.particle_bins.empty());
+  EXPECT_TRUE(std::any_of(c2.warnings.begin(), c2.warnings.end(),
+                          [](const std::string& w) { return w.find("so no particles") != std::string::npos; }));
 }
 
 }  // namespace
