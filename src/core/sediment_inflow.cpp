@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/config_reader.hpp"
+#include "sediment/settling.hpp"
 
 namespace turbid {
 namespace {
@@ -80,7 +81,8 @@ void strip_generated(toml::table& doc, toml::table& st) {
   const auto classes = names_in(st, "generated_classes"), injectors = names_in(st, "generated_injectors");
   const bool particles = st["generated_particles"].value_or(false);
   const auto material = names_in(st, "generated_material");
-  for (const char* k : {"generated_classes", "generated_injectors", "generated_particles", "generated_material"}) st.erase(k);
+  for (const char* k : {"generated_classes", "generated_injectors", "generated_particles", "generated_material", "generated_d_cut"})
+    st.erase(k);
   if (toml::array* a = doc["scalars"].as_array()) {
     for (size_t i = a->size(); i-- > 0;)
       if (named((*a)[i], classes)) a->erase(a->begin() + std::ptrdiff_t(i));
@@ -151,7 +153,6 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   const double excess = r.real_required("excess_density", Range::positive());
   const double rho_s = r.real("grain_density", 2650.0, Range::positive());
   const std::string dist = r.choice("distribution", "rosin_rammler", {"rosin_rammler", "table"});
-  const double d_cut = r.real("d_cut", 12e-6, Range::positive());
   const long n_fine = r.integer("fine_classes", 3, Range::closed(0, 1000));
   const std::string prefix = r.text("name", "fine");
   const std::string law = r.choice("settling_law", "stokes", {"stokes", "schiller_naumann", "ferguson_church"});
@@ -162,6 +163,72 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   const bool has_interval = r.has("interval");
   const double interval = has_interval ? r.real("interval", 0.0, Range::positive()) : 0.0;
   std::string material = r.has("material") ? r.text("material", "") : "";
+
+  // The inflow patch: the face itself (type = "inflow") or its first [[boundary.FACE.patch]] inflow.
+  const int f = int(std::find_if(std::begin(kFaces), std::end(kFaces), [&](const char* n) { return face == n; }) - std::begin(kFaces));
+  const int axis = f / 2, ta = axis == 0 ? 1 : 0, tb = axis == 2 ? 1 : 2;
+  const char* axes = "xyz";
+  double len[3] = {1.0, 1.0, 1.0};
+  if (const toml::array* l = doc["domain"]["length"].as_array(); l && l->size() == 3)
+    for (int k = 0; k < 3; ++k) len[k] = (*l)[size_t(k)].value_or(1.0);
+  const double rho_w = doc["fluid"]["density"].value_or(998.2);
+  const double R = rho_s / rho_w - 1.0;
+  if (!(R > 0)) r.fail("grain_density", "must exceed fluid.density (" + num(rho_w) + " kg/m3)");
+  toml::table* ft = doc["boundary"][face].as_table();
+  toml::table* patch = nullptr;
+  double area = 0, height = 0;  // the patch's extent along y (x and z faces)
+  std::string patch_key = "boundary." + face;
+  if (ft && ft->get("type") && ft->get("type")->value_or(std::string()) == "inflow") {
+    patch = ft, area = len[ta] * len[tb], height = len[1];
+  } else if (ft) {
+    if (toml::array* ps = ft->get("patch") ? ft->get("patch")->as_array() : nullptr) {
+      for (size_t n = 0; n < ps->size() && !patch; ++n) {
+        toml::table* p = (*ps)[n].as_table();
+        if (!p || (p->get("type") && p->get("type")->value_or(std::string()) != "inflow")) continue;
+        auto extent = [&](int a) {
+          const toml::array* e = p->get(std::string(1, axes[a])) ? p->get(std::string(1, axes[a]))->as_array() : nullptr;
+          return e && e->size() == 2 ? (*e)[1].value_or(len[a]) - (*e)[0].value_or(0.0) : len[a];
+        };
+        patch = p, area = extent(ta) * extent(tb), patch_key += ".patch[" + std::to_string(n) + "]";
+        height = extent(1);
+      }
+    }
+  }
+  if (!patch) r.fail("face", "boundary." + face + " has no inflow patch (type = \"inflow\" or a [[boundary." + face + ".patch]])");
+  const double u = patch->get("velocity") ? patch->get("velocity")->value_or(0.0) : 0.0;
+  if (!(u > 0) || !(area > 0))
+    throw ConfigError("key '" + patch_key + ".velocity': the sediment inflow needs an inflow velocity > 0 on a patch of positive area");
+  const double c_total = excess / R;
+  const double mass_flux = rho_s * c_total * area * u;  // kg/s of all sizes
+
+  // d_cut = "auto": the diameter whose Rouse number w_s / (kappa u*) is auto_rouse, with u* of the
+  // inflow from Blasius' friction factor at Re = U h / nu (h: the patch's height).
+  double d_cut = 12e-6, u_star = 0;
+  const bool auto_cut = r.has("d_cut") && r.raw().get("d_cut")->is_string();
+  if (auto_cut) {
+    if (r.text("d_cut", "") != "auto") r.fail("d_cut", "takes a diameter [m] or \"auto\"");
+    if (axis == 1) r.fail("d_cut", "is \"auto\", which needs the inflow on an x or z face (its height sets u*)");
+    const double rouse = r.real("auto_rouse", 0.05, Range::positive());
+    const double nu = doc["fluid"]["viscosity"].value_or(1e-6), g = doc["domain"]["gravity"].value_or(9.81);
+    const double re = u * height / nu, lambda = re < 2300 ? 64 / re : 0.3164 / std::pow(re, 0.25);
+    u_star = u * std::sqrt(lambda / 8);
+    const double w_target = rouse * 0.41 * u_star;
+    const FluidProperties fluid{rho_w, nu * rho_w, g};
+    auto ws = [&](double d) {
+      const GrainProperties gp{d, rho_s};
+      if (law == "stokes") return settling_velocity(Stokes{}, gp, fluid);
+      if (law == "schiller_naumann") return settling_velocity(SchillerNaumann{}, gp, fluid);
+      return settling_velocity(FergusonChurch{}, gp, fluid);
+    };
+    double lo = 1e-8, hi = 1e-2;  // bisection in ln d: w_s rises with d
+    for (int it = 0; it < 200 && hi / lo > 1 + 1e-13; ++it) {
+      const double mid = std::sqrt(lo * hi);
+      (ws(mid) < w_target ? lo : hi) = mid;
+    }
+    d_cut = std::sqrt(lo * hi);
+  } else {
+    d_cut = r.real("d_cut", 12e-6, Range::positive());
+  }
 
   std::vector<FineClass> fines;
   std::vector<CoarseInjector> coarse;
@@ -244,41 +311,6 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   }
   r.finish();
 
-  // The inflow patch: the face itself (type = "inflow") or its first [[boundary.FACE.patch]] inflow.
-  const int f = int(std::find_if(std::begin(kFaces), std::end(kFaces), [&](const char* n) { return face == n; }) - std::begin(kFaces));
-  const int axis = f / 2, ta = axis == 0 ? 1 : 0, tb = axis == 2 ? 1 : 2;
-  const char* axes = "xyz";
-  double len[3] = {1.0, 1.0, 1.0};
-  if (const toml::array* l = doc["domain"]["length"].as_array(); l && l->size() == 3)
-    for (int k = 0; k < 3; ++k) len[k] = (*l)[size_t(k)].value_or(1.0);
-  const double rho_w = doc["fluid"]["density"].value_or(998.2);
-  const double R = rho_s / rho_w - 1.0;
-  if (!(R > 0)) r.fail("grain_density", "must exceed fluid.density (" + num(rho_w) + " kg/m3)");
-  toml::table* ft = doc["boundary"][face].as_table();
-  toml::table* patch = nullptr;
-  double area = 0;
-  std::string patch_key = "boundary." + face;
-  if (ft && ft->get("type") && ft->get("type")->value_or(std::string()) == "inflow") {
-    patch = ft, area = len[ta] * len[tb];
-  } else if (ft) {
-    if (toml::array* ps = ft->get("patch") ? ft->get("patch")->as_array() : nullptr) {
-      for (size_t n = 0; n < ps->size() && !patch; ++n) {
-        toml::table* p = (*ps)[n].as_table();
-        if (!p || (p->get("type") && p->get("type")->value_or(std::string()) != "inflow")) continue;
-        auto extent = [&](int a) {
-          const toml::array* e = p->get(std::string(1, axes[a])) ? p->get(std::string(1, axes[a]))->as_array() : nullptr;
-          return e && e->size() == 2 ? (*e)[1].value_or(len[a]) - (*e)[0].value_or(0.0) : len[a];
-        };
-        patch = p, area = extent(ta) * extent(tb), patch_key += ".patch[" + std::to_string(n) + "]";
-      }
-    }
-  }
-  if (!patch) r.fail("face", "boundary." + face + " has no inflow patch (type = \"inflow\" or a [[boundary." + face + ".patch]])");
-  const double u = patch->get("velocity") ? patch->get("velocity")->value_or(0.0) : 0.0;
-  if (!(u > 0) || !(area > 0))
-    throw ConfigError("key '" + patch_key + ".velocity': the sediment inflow needs an inflow velocity > 0 on a patch of positive area");
-  const double c_total = excess / R;
-  const double mass_flux = rho_s * c_total * area * u;  // kg/s of all sizes
 
   // The Eulerian classes and their share of the excess density.
   toml::array& scalars = array_of(doc, "scalars");
@@ -351,6 +383,11 @@ std::vector<std::string> expand_sediment_inflow(toml::table& doc) {
   for (size_t k = 0; k < coarse.size(); ++k)
     gen_injectors.push_back(coarse.size() == 1 ? std::string("coarse") : "coarse_" + std::to_string(k + 1));
   st->insert_or_assign("generated_classes", std::move(gen_classes));
+  if (auto_cut) {
+    st->insert_or_assign("generated_d_cut", d_cut);
+    warnings.push_back("sediment_inflow.d_cut = \"auto\": " + num(d_cut) + " m, where the Rouse number w_s / (0.41 u*) is " +
+                       num((*st)["auto_rouse"].value_or(0.05)) + " with u* = " + num(u_star) + " m/s of the inflow");
+  }
   st->insert_or_assign("generated_injectors", std::move(gen_injectors));
   if (made_particles) st->insert_or_assign("generated_particles", true);
   else if (!made_material.empty()) st->insert_or_assign("generated_material", toml::array{made_material});

@@ -136,6 +136,31 @@ TEST(SedimentInflow, RosinRammlerByMass) {
   EXPECT_NEAR(inj["mass_rate"].value_or(0.0) / (M * (F(hi) - F(d_cut)) / whole), 1.0, 1e-10);
 }
 
+// d_cut = "auto": the Stokes diameter whose Rouse number w_s / (0.41 u*) is auto_rouse, u* from
+// Blasius' friction factor at the inflow's Re = U h / nu (by hand: 13.44 um for the paper
+// channel's inflow, U = 0.11 m/s, h = 0.03 m, auto_rouse = 0.05); the classes end there.
+TEST(SedimentInflow, AutomaticCutFromTheRouseNumber) {
+  for (double rouse : {0.05, 0.2}) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "excess_density = 0.01\nd63 = 8e-5\nspread = 2.0\nd_min = 2e-6\nd_max = 2e-4\nd_cut = \"auto\"\n"
+                  "auto_rouse = %.17g\nfine_classes = 1\n", rouse);
+    toml::table doc = toml::parse(case_text(buf));
+    const Config c = parse_config(doc);
+    const double re = kU * 0.03 / 1e-6, ustar = kU * std::sqrt(0.3164 / std::pow(re, 0.25) / 8);
+    const double ws = rouse * 0.41 * ustar, d = std::sqrt(18 * 1e-6 * kRhoW * ws / (9.81 * (kRhoS - kRhoW)));
+    const double got = doc["sediment_inflow"]["generated_d_cut"].value_or(0.0);
+    EXPECT_NEAR(got / d, 1.0, 1e-9);
+    EXPECT_EQ(doc["particles"]["injection"][0]["d_min"].value_or(0.0), got);
+    if (rouse == 0.05) {
+      EXPECT_NEAR(got, 13.44e-6, 0.01e-6);
+    }
+    toml::table again = doc;
+    parse_config(again);
+    EXPECT_EQ(to_toml_string(again), to_toml_string(doc));  // resolves to itself
+  }
+}
+
 TEST(SedimentInflow, TableSplitsSizesAtTheCut) {
   const std::vector<double> d = {3e-6, 6e-6, 10e-6, 20e-6, 50e-6, 100e-6}, m = {0.1, 0.15, 0.2, 0.25, 0.2, 0.1};
   toml::table doc = toml::parse(case_text(
