@@ -12,8 +12,8 @@ RUN/fig13_side_views.png (at the sample times: (a) the fine concentration, span-
 (deposit per size group against distance), RUN/fig15_coarse_deposit.png (with --ee: the deposit
 of the particles >= 100 um against the bed of the Eulerian 100 um run EE_RUN of
 cases/paper_channel, each per unit length over its own total), RUN/budget.png.
---check: exit 1 unless the budget closes to 1e-10, the particles' mean deposit distance falls
-with size from bin to bin, and the fines' lies beyond the particles'.
+--check: exit 1 unless the budget closes to 1e-10 and the share of each size's inflow that lies
+on the bed rises with the size, from the finest class to the coarsest particle bin.
 --study: per run (ee: every size Eulerian; cutNN: the cut at NN um) its wall time and, against
 ee, the head position at 10/20/30 s, the deposit per size group (L1 difference over ee's total)
 and the suspended mass at the end; writes STUDY_DIR/study.csv.
@@ -233,7 +233,8 @@ def main(argv):
             axs[0][col].set_title(title)
             axs[-1][col].set_xlabel("x [m]")
         axs[0][0].set_ylim(0, 0.12)
-        axs[0][0].set_xlim(0, xs[-1])
+        reach = max((r["front_position"] for r in rows), default=xs[-1])
+        axs[0][0].set_xlim(0, min(xs[-1], 1.25 * reach + 0.1))
         fig.tight_layout()
         fig.savefig(f"{run}/fig13_side_views.png", dpi=110)
     if plt:
@@ -286,13 +287,19 @@ def main(argv):
         print(f"  figures: {run}/fig13_side_views.png, fig14_deposit.png, budget.png" + (", fig15_coarse_deposit.png" if ee else ""))
     if check:
         ok = mb is not None and mb["relative_error"] < 1e-10
-        pbins = sorted(k for k in lines if k not in eul and means[k] == means[k])
-        falling = len(pbins) >= 2 and all(means[a] > means[b] for a, b in zip(pbins, pbins[1:]))
-        fines = [means[k] for k in eul if means[k] == means[k]]
-        beyond = bool(fines) and bool(pbins) and min(fines) > max(means[k] for k in pbins)
-        print(f"  check: budget {'ok' if ok else 'FAILED'}, particle deposit distance falling with size "
-              f"{'ok' if falling else 'FAILED'}, fines beyond the particles {'ok' if beyond else 'FAILED'}")
-        return 0 if ok and falling and beyond else 1
+        shares = []  # (diameter, share of the inflow on the bed): classes, then particle bins
+        for b in summary.get("scalar_budget", {}).values():
+            if b["diameter"] > 0 and b["inflow"] > 0:
+                shares.append((b["diameter"], b["bed"] / b["inflow"]))
+        for b in summary.get("particle_budget", {}).values():
+            if b["injected"] > 0:
+                shares.append((0.5 * (b["d_min"] + b["d_max"]), b["bed"] / b["injected"]))
+        shares.sort()
+        rising = len(shares) >= 2 and all(a[1] < b[1] for a, b in zip(shares, shares[1:]))
+        print("  bed share of the inflow per size (fine to coarse): " + ", ".join(f"{v:.3g}" for _, v in shares))
+        print(f"  check: budget {'ok' if ok else 'FAILED'}, bed share rising with size across classes and particles "
+              f"{'ok' if rising else 'FAILED'}")
+        return 0 if ok and rising else 1
     return 0
 
 

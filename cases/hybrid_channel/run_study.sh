@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The accuracy and cost of the split (issue 25): the hybrid channel with the cut d_cut at 4, 8,
 # 12, 20 and 40 um against a reference with every size Eulerian (seven classes), all on one mesh
-# and to one end time, then the table of tools/hybrid_study.py (head position at 10/20/30 s,
+# and to one end time, then the table of figures.py --study (head position at 10/20/30 s,
 # deposit per size group against distance, suspended mass, wall time, each against the
 # reference).
 #
@@ -66,5 +66,5 @@ done
 while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || status=1; done
 echo "study runs in $(( $(date +%s) - START )) s -> $OUT"
 [ $status = 0 ] || echo "not every run finished: the table shows those that did" >&2
-/usr/bin/python3 "$ROOT/tools/hybrid_study.py" "$OUT" || status=1
+/usr/bin/python3 "$HERE/figures.py" --study "$OUT" || status=1
 exit $status
