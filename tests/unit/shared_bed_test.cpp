@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "diagnostics/particle_diagnostics.hpp"
 #include "sediment/entrainment.hpp"
 #include "support/flow_case.hpp"
 
@@ -106,6 +107,25 @@ TEST(SharedBed, RestingParticlesJoinTheClassBed) {
     if (q == c00 || q == c21) continue;
     EXPECT_NEAR(joined.erosion[q] / alone.erosion[q], 1.0, 1e-9) << "column " << q;
   }
+}
+
+
+// Re-suspension by drag: a 200 um grain at rest on the floor under water flowing at 0.3 m/s is
+// on the bed before the water acts and has left it (moving faster than the bed speed, 1 mm/s)
+// after 20 fluid steps of 1 ms: drag moves bed particles (the DEM's own re-suspension), and the
+// shared bed then no longer holds it.
+TEST(SharedBed, DragMovesARestingParticleOffTheBed) {
+  auto sim = testing::make_coupled_sim(case_text(true), MPI_COMM_SELF);
+  DemSystem& dem = *sim->particles->dem;
+  dem.add_particle(1e-4, 0, {0.02, 0.999e-4, 0.01}, {0, 0, 0});
+  dem.initialize();
+  sim->particles->dem->advance(1e-6);  // contacts found, the water not yet felt
+  ASSERT_EQ(particles_on_bed(dem, sim->cfg.particle_bed_speed).at(0), 1);
+  for (int n = 0; n < 20; ++n) testing::coupled_step(*sim, 1e-3);
+  ASSERT_EQ(dem.particles().n_local, 1u);
+  EXPECT_GT(dem.particles().vel[0].x, 10 * sim->cfg.particle_bed_speed);
+  EXPECT_EQ(particles_on_bed(dem, sim->cfg.particle_bed_speed).at(0), 0);
+  EXPECT_EQ(sim->particles->bed.total[2 + 4 * 1], 0.0);
 }
 
 }  // namespace
