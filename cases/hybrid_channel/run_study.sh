@@ -53,7 +53,7 @@ if len(coarse) > 1:
     print(f"--set diagnostics.particle_bins={um(coarse)}")
 PY
 }
-ALL=("ee:200" "cut04:4" "cut08:8" "cut12:12" "cut20:20" "cut40:40")
+ALL=("ee:200" "cut12:12" "cut40:40" "cut04:4" "cut20:20" "cut08:8")  # the paper's cut first
 START=$(date +%s)
 status=0
 for entry in "${ALL[@]}"; do
