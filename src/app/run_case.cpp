@@ -27,6 +27,7 @@
 #include "diagnostics/diagnostics.hpp"
 #include "diagnostics/particle_diagnostics.hpp"
 #include "diagnostics/sediment_diagnostics.hpp"
+#include "diagnostics/statistics.hpp"
 #include "flow/outflow.hpp"
 #include "io/checkpoint.hpp"
 #include "io/collective.hpp"
@@ -165,7 +166,7 @@ std::string restart_command(const RunOptions& opt, const std::string& program, i
 // Keys a restart may change freely: how long and how the run is stepped, output and diagnostics,
 // the process grid (a checkpoint that does not fit it is refused on its own).
 bool restart_may_change(const std::string& key) {
-  for (const char* free : {"time.", "output.", "diagnostics.", "grid.ranks", "grid.sweep_cache_kib", "grid.check_memory"})
+  for (const char* free : {"time.", "output.", "diagnostics.", "statistics.", "grid.ranks", "grid.sweep_cache_kib", "grid.check_memory"})
     if (key.rfind(free, 0) == 0) return true;
   return false;
 }
@@ -287,6 +288,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     }
   }
   DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
+  if (cfg.statistics.enabled && cfg.solve_fluid) sim.statistics = make_statistics(sim);
   RunProgress prog;
   if (restarted) {
     // Every rank reads its file; a checkpoint that does not fit (grid, ranks, process grid,
@@ -393,6 +395,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   }
 
   if (restarted) log.info("restarted from %s at t = %.6g s, step %ld\n", opt.restart.c_str(), sim.st.time, sim.st.step);
+  if (sim.statistics)
+    log.info("statistics: from t = %g s, %s; %ld sample(s) so far (RUN/statistics/)\n", cfg.statistics.start,
+             cfg.statistics.interval > 0 ? ("every " + std::to_string(cfg.statistics.interval) + " s").c_str() : "every step",
+             sim.statistics->moments.samples);
 
   // ---- time series
   std::vector<std::string> cols{"time", "step", "dt"};
@@ -447,6 +453,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   auto sample = [&](const std::string& tag) {
     if (fluid) write_sediment_sample(sim, dir, tag, c_edge);
     if (fluid && n_bins > 0) write_particle_sample(sim, dir, tag, cfg.particle_bed_speed);
+    if (sim.statistics) write_statistics(sim, dir, tag);
   };
 
   double front = cfg.front_origin;
@@ -618,6 +625,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
         break;
       }
     }
+    if (sim.statistics) sample_statistics(sim, eps_t);
     if (sim.st.time >= prog.next_output - eps_t) {
       diagnostics_row();
       while (prog.next_output <= sim.st.time + eps_t) prog.next_output += cfg.output_interval;
@@ -707,6 +715,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     js.add("reduced_gravity", gprime);
     js.add("front_fit_window", "[" + std::to_string(x0 + 0.1 * run) + ", " + std::to_string(x0 + 0.8 * run) + "] m");
   }
+  if (sim.statistics) js.add_raw("statistics", statistics_summary_json(*sim.statistics));
   double worst = 0.0;
   std::ostringstream budgets;
   budgets << "{";

@@ -381,6 +381,7 @@ Config parse_config(toml::table& doc) {
       }
     o.finish();
   }
+  parse_statistics(root, c);
   c.particles = root.has("particles");
   root.leave_to_others("particles");
   root.leave_to_others("sediment_inflow");  // expanded above

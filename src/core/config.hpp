@@ -7,6 +7,8 @@
 
 #include <toml++/toml.h>
 
+#include "core/statistics_config.hpp"
+
 namespace turbid {
 
 enum class FaceType { Wall, FreeSlip, Periodic, Inflow, Outflow };
@@ -111,6 +113,8 @@ struct Config {
   double snapshot_interval = 0.0;  // field snapshots [s], 0: only at the end
   double checkpoint_interval = 0.0;  // [s] of simulated time, 0: only at the end
   bool plots = true;
+  // [statistics]: time statistics of the flow (core/statistics_config.hpp)
+  StatisticsConfig statistics;
   // [particles]: Lagrangian particles in the flow (read and validated by coupling/particles_setup)
   bool particles = false;
   // Accepted but doubtful settings, each naming its key (a settling law outside its range, sample

@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "core/binary_io.hpp"
+#include "diagnostics/statistics.hpp"
 #include "io/collective.hpp"
 
 namespace fs = std::filesystem;
@@ -150,6 +151,7 @@ void write_rank_files(const Simulation& sim, const RunProgress& prog, const std:
     }
     sync_file(ppath);
   }
+  if (sim.statistics) write_statistics_state(sim, tmp);
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.
   const std::string wisdom = wisdom_file(tmp, d.rank);
@@ -439,6 +441,7 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   if (!sim.particles && !pfiles.empty())
     throw std::runtime_error("the checkpoint holds particles, and the case has no [particles] section");
   if (sim.particles) sim.particles->dem->read_state(pfiles);
+  if (sim.statistics) read_statistics_state(sim, dir);
 }
 
 std::string checkpoint_case_file(const std::string& checkpoint_dir) {

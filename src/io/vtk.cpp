@@ -12,21 +12,82 @@
 
 namespace turbid {
 
-namespace {
+std::string write_rectilinear(const Grid& g, const Decomp& d, const std::string& folder, const std::string& stem,
+                              const std::vector<VtkArray>& arrays) {
+  const int nx = d.nxl, ny = g.ny, nz = d.nzl;
+  auto piece_name = [&stem](int rank) {
+    char b[16];
+    std::snprintf(b, sizeof b, "_r%04d.vtr", rank);
+    return stem + b;
+  };
+  const std::string name = stem + ".pvtr";
+  std::vector<float> xs(nx + 1), ys(ny + 1), zs(nz + 1);
+  for (int i = 0; i <= nx; ++i) xs[i] = float((d.i0 + i) * g.dx);
+  for (int j = 0; j <= ny; ++j) ys[j] = float(g.yf[j]);
+  for (int k = 0; k <= nz; ++k) zs[k] = float((d.k0 + k) * g.dz);
 
-struct Array {
-  std::string name;
-  int components = 1;
-  std::vector<float> data;
-};
-
-std::string piece_name(int n, int rank) {
-  char b[64];
-  std::snprintf(b, sizeof b, "snap_%05d_r%04d.vtr", n, rank);
-  return b;
+  char extent[160];
+  std::snprintf(extent, sizeof extent, "%d %d %d %d %d %d", d.i0, d.i0 + nx, 0, ny, d.k0, d.k0 + nz);
+  std::ostringstream head;
+  std::uint64_t offset = 0;
+  auto sized = [](std::size_t count) { return sizeof(std::uint64_t) + count * sizeof(float); };
+  head << "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n<RectilinearGrid WholeExtent=\""
+       << 0 << " " << g.nx << " 0 " << g.ny << " 0 " << g.nz << "\">\n<Piece Extent=\"" << extent << "\">\n<CellData>\n";
+  for (const VtkArray& a : arrays) {
+    head << "<DataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components
+         << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+    offset += sized(a.data.size());
+  }
+  head << "</CellData>\n<Coordinates>\n";
+  for (const auto* c : {&xs, &ys, &zs}) {
+    head << "<DataArray type=\"Float32\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+    offset += sized(c->size());
+  }
+  head << "</Coordinates>\n</Piece>\n</RectilinearGrid>\n<AppendedData encoding=\"raw\">\n_";
+  on_every_rank(d.comm, [&] {
+    const std::string piece = folder + "/" + piece_name(d.rank);
+    std::ofstream f(piece, std::ios::binary);
+    const std::string h = head.str();
+    f.write(h.data(), std::streamsize(h.size()));
+    auto put = [&](const std::vector<float>& v) {
+      const std::uint64_t bytes = v.size() * sizeof(float);
+      f.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+      f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(bytes));
+    };
+    for (const VtkArray& a : arrays) put(a.data);
+    put(xs);
+    put(ys);
+    put(zs);
+    f << "\n</AppendedData>\n</VTKFile>\n";
+    f.flush();
+    if (!f) throw std::runtime_error(os_error("cannot write " + piece));
+  });
+  // Piece extents of all ranks, for the .pvtr.
+  int mine[6] = {d.i0, d.i0 + nx, 0, ny, d.k0, d.k0 + nz};
+  std::vector<int> all(6 * d.size);
+  MPI_Gather(mine, 6, MPI_INT, all.data(), 6, MPI_INT, 0, d.comm);
+  on_every_rank(d.comm, [&] {
+    if (d.rank != 0) return;
+    std::ostringstream p;
+    p << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PRectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n<PRectilinearGrid WholeExtent=\"0 "
+      << g.nx << " 0 " << g.ny << " 0 " << g.nz << "\" GhostLevel=\"0\">\n<PCellData>\n";
+    for (const VtkArray& a : arrays)
+      p << "<PDataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
+    p << "</PCellData>\n<PCoordinates>\n";
+    for (int c = 0; c < 3; ++c) p << "<PDataArray type=\"Float32\"/>\n";
+    p << "</PCoordinates>\n";
+    for (int r = 0; r < d.size; ++r) {
+      p << "<Piece Extent=\"";
+      for (int m = 0; m < 6; ++m) p << all[6 * r + m] << (m < 5 ? " " : "");
+      p << "\" Source=\"" << piece_name(r) << "\"/>\n";
+    }
+    p << "</PRectilinearGrid>\n</VTKFile>\n";
+    write_file_atomic(folder + "/" + name, p.str());
+  });
+  return name;
 }
-
-}  // namespace
 
 void write_snapshot(const Simulation& sim, const std::string& dir, int n, SnapshotIndex& index) {
   const Grid& g = sim.grid;
@@ -38,12 +99,12 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
     if (d.rank == 0) std::filesystem::create_directories(fdir);
   });
 
-  std::vector<Array> arrays;
+  std::vector<VtkArray> arrays;
   const std::size_t ncell = std::size_t(nx) * ny * nz;
-  Array vel{"velocity", 3, std::vector<float>(3 * ncell)};
-  Array p{"pressure", 1, std::vector<float>(ncell)}, nut{"nu_t", 1, std::vector<float>(ncell)};
-  std::vector<Array> sc;
-  for (size_t s = 0; s < st.c.size(); ++s) sc.push_back(Array{sim.cfg.scalars[s].name, 1, std::vector<float>(ncell)});
+  VtkArray vel{"velocity", 3, std::vector<float>(3 * ncell)};
+  VtkArray p{"pressure", 1, std::vector<float>(ncell)}, nut{"nu_t", 1, std::vector<float>(ncell)};
+  std::vector<VtkArray> sc;
+  for (size_t s = 0; s < st.c.size(); ++s) sc.push_back(VtkArray{sim.cfg.scalars[s].name, 1, std::vector<float>(ncell)});
   std::size_t q = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
@@ -64,8 +125,8 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
     // water over the last step per unit mass of water [m/s2], averaged to the cell centres.
     Field eps(nx, ny, nz, g.ng);
     particle_volume_fraction(g, d, sim.particles->dem->particles(), eps);
-    Array ep{"particle_volume_fraction", 1, std::vector<float>(ncell)};
-    Array pf{"particle_force", 3, std::vector<float>(3 * ncell)};
+    VtkArray ep{"particle_volume_fraction", 1, std::vector<float>(ncell)};
+    VtkArray pf{"particle_force", 3, std::vector<float>(3 * ncell)};
     const ParticleSystem& ps = *sim.particles;
     q = 0;
     for (int k = 0; k < nz; ++k)
@@ -81,72 +142,11 @@ void write_snapshot(const Simulation& sim, const std::string& dir, int n, Snapsh
     if (ps.two_way) arrays.push_back(std::move(pf));
   }
 
-  std::vector<float> xs(nx + 1), ys(ny + 1), zs(nz + 1);
-  for (int i = 0; i <= nx; ++i) xs[i] = float((d.i0 + i) * g.dx);
-  for (int j = 0; j <= ny; ++j) ys[j] = float(g.yf[j]);
-  for (int k = 0; k <= nz; ++k) zs[k] = float((d.k0 + k) * g.dz);
-
-  char extent[160];
-  std::snprintf(extent, sizeof extent, "%d %d %d %d %d %d", d.i0, d.i0 + nx, 0, ny, d.k0, d.k0 + nz);
-  std::ostringstream head;
-  std::uint64_t offset = 0;
-  auto sized = [](std::size_t count) { return sizeof(std::uint64_t) + count * sizeof(float); };
-  head << "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-          "header_type=\"UInt64\">\n<RectilinearGrid WholeExtent=\""
-       << 0 << " " << g.nx << " 0 " << g.ny << " 0 " << g.nz << "\">\n<Piece Extent=\"" << extent << "\">\n<CellData>\n";
-  for (const Array& a : arrays) {
-    head << "<DataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components
-         << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
-    offset += sized(a.data.size());
-  }
-  head << "</CellData>\n<Coordinates>\n";
-  for (const auto* c : {&xs, &ys, &zs}) {
-    head << "<DataArray type=\"Float32\" format=\"appended\" offset=\"" << offset << "\"/>\n";
-    offset += sized(c->size());
-  }
-  head << "</Coordinates>\n</Piece>\n</RectilinearGrid>\n<AppendedData encoding=\"raw\">\n_";
-  on_every_rank(d.comm, [&] {
-    const std::string piece = fdir + "/" + piece_name(n, d.rank);
-    std::ofstream f(piece, std::ios::binary);
-    const std::string h = head.str();
-    f.write(h.data(), std::streamsize(h.size()));
-    auto put = [&](const std::vector<float>& v) {
-      const std::uint64_t bytes = v.size() * sizeof(float);
-      f.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-      f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(bytes));
-    };
-    for (const Array& a : arrays) put(a.data);
-    put(xs);
-    put(ys);
-    put(zs);
-    f << "\n</AppendedData>\n</VTKFile>\n";
-    f.flush();
-    if (!f) throw std::runtime_error(os_error("cannot write snapshot " + piece));
-  });
-  // Piece extents of all ranks, for the .pvtr.
-  int mine[6] = {d.i0, d.i0 + nx, 0, ny, d.k0, d.k0 + nz};
-  std::vector<int> all(6 * d.size);
-  MPI_Gather(mine, 6, MPI_INT, all.data(), 6, MPI_INT, 0, d.comm);
+  char stem[32];
+  std::snprintf(stem, sizeof stem, "snap_%05d", n);
+  const std::string name = write_rectilinear(g, d, fdir, stem, arrays);
   on_every_rank(d.comm, [&] {
     if (d.rank != 0) return;
-    char name[64];
-    std::snprintf(name, sizeof name, "snap_%05d.pvtr", n);
-    std::ostringstream p;
-    p << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PRectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n<PRectilinearGrid WholeExtent=\"0 "
-      << g.nx << " 0 " << g.ny << " 0 " << g.nz << "\" GhostLevel=\"0\">\n<PCellData>\n";
-    for (const Array& a : arrays)
-      p << "<PDataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
-    p << "</PCellData>\n<PCoordinates>\n";
-    for (int c = 0; c < 3; ++c) p << "<PDataArray type=\"Float32\"/>\n";
-    p << "</PCoordinates>\n";
-    for (int r = 0; r < d.size; ++r) {
-      p << "<Piece Extent=\"";
-      for (int m = 0; m < 6; ++m) p << all[6 * r + m] << (m < 5 ? " " : "");
-      p << "\" Source=\"" << piece_name(n, r) << "\"/>\n";
-    }
-    p << "</PRectilinearGrid>\n</VTKFile>\n";
-    write_file_atomic(fdir + "/" + name, p.str());
     index.entries.emplace_back(st.time, std::string("fields/") + name);
     std::ostringstream pvd;
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";

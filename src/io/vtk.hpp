@@ -9,6 +9,18 @@
 
 namespace turbid {
 
+// One cell-data array of a VTK piece: `components` values per cell of the rank's block, i fastest.
+struct VtkArray {
+  std::string name;
+  int components = 1;
+  std::vector<float> data;
+};
+
+// Writes the rank's block as folder/STEM_rNNNN.vtr and, on rank 0, folder/STEM.pvtr that
+// assembles the pieces (the folder must exist). Collective. Returns the .pvtr's file name.
+std::string write_rectilinear(const Grid& g, const Decomp& d, const std::string& folder, const std::string& stem,
+                              const std::vector<VtkArray>& arrays);
+
 struct SnapshotIndex {
   std::vector<std::pair<double, std::string>> entries;  // (time, .pvtr file name)
 };

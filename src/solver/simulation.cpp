@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "diagnostics/statistics.hpp"
 #include "flow/outflow.hpp"
 #include "flow/projection.hpp"
 

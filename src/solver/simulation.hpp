@@ -21,6 +21,8 @@
 
 namespace turbid {
 
+struct FlowStatistics;  // diagnostics/statistics.hpp
+
 struct Simulation {
   Config cfg;
   Grid grid;
@@ -48,6 +50,8 @@ struct Simulation {
   PhaseTimes phase_times;  // wall time per phase of advance() and stable_dt(), summed
   // Lagrangian particles of a [particles] section (null without one), on the fluid's partition.
   std::unique_ptr<ParticleSystem> particles;
+  // Time statistics of a [statistics] section (null without one), checkpointed with the state.
+  std::unique_ptr<FlowStatistics> statistics;
 
   Simulation() = default;
   Simulation(const Simulation&) = delete;
