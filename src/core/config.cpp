@@ -326,6 +326,7 @@ Config parse_config(toml::table& doc) {
     const auto v = i.reals("velocity", {0.0, 0.0, 0.0}, 3);
     c.initial_velocity = {v[0], v[1], v[2]};
     c.perturbation = i.real("perturbation", 0.0, Range::nonnegative());
+    c.modes = i.real("modes", 0.0, Range::nonnegative());
     c.seed = i.integer("seed", 1, Range::at_least(0));
     i.finish();
   }
@@ -414,7 +415,7 @@ Config parse_config(toml::table& doc) {
     // An initial velocity (or noise) that no step could follow: 1e300 m/s overflowed the first
     // projection, reported as a divergence left by the boundary conditions.
     const double u0 = std::abs(c.initial_velocity[0]) + std::abs(c.initial_velocity[1]) +
-                      std::abs(c.initial_velocity[2]) + c.perturbation;
+                      std::abs(c.initial_velocity[2]) + c.perturbation + c.modes;
     if (c.dt_fixed == 0 && c.solve_fluid && !(c.t_end * u0 / (c.cfl * h) <= 1e9)) {
       std::snprintf(b, sizeof b, "key 'initial.%s': %g m/s through cells of %.3g m would take %.3g steps to time.end = "
                     "%g s (cfl %g); at most 1e9", c.perturbation > u0 - c.perturbation ? "perturbation" : "velocity", u0,

@@ -99,6 +99,7 @@ struct Config {
   // [initial]
   std::array<double, 3> initial_velocity{0, 0, 0};
   double perturbation = 0.0;  // amplitude [m/s] of random velocity noise
+  double modes = 0.0;         // amplitude [m/s] of smooth box-scale modes (a channel's transition)
   long seed = 1;
   // [diagnostics]
   std::string front_scalar;       // scalar whose front is tracked (empty: none)

@@ -56,6 +56,19 @@ void initial_condition(Simulation& sim) {
     const double unit = double(z >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
     return c.perturbation * (2.0 * unit - 1.0);
   };
+  // Smooth modes of the box's size, vanishing at y = 0 and Ly, at the component's own face: a
+  // perturbation that a periodic channel's turbulence grows from, where grid-scale noise decays
+  // (the projection below makes the sum divergence-free).
+  auto box_modes = [&](int comp, int i, int j, int k) {
+    const double pi = 3.14159265358979323846;
+    const double x = comp == 0 ? (d.i0 + i + 1) * g.dx : g.x_centre(d.i0 + i);
+    const double y = comp == 1 ? g.yf[std::size_t(j + 1)] : g.yc[j];
+    const double z = comp == 2 ? (d.k0 + k + 1) * g.dz : g.z_centre(d.k0 + k);
+    const double ax = 2 * pi * x / g.lx, az = 2 * pi * z / g.lz, wall = std::sin(pi * y / g.ly);
+    if (comp == 0) return c.modes * wall * (std::sin(2 * az) * std::cos(ax) + std::sin(3 * az + 2 * ax));
+    if (comp == 1) return c.modes * wall * wall * std::sin(ax) * std::cos(2 * az);
+    return g.nz == 1 ? 0.0 : c.modes * wall * std::cos(3 * ax) * std::sin(az);
+  };
   Field* comp[3] = {&st.u, &st.v, &st.w};
   for (int q = 0; q < 3; ++q)
     for (int k = 0; k < d.nzl; ++k)
@@ -63,6 +76,7 @@ void initial_condition(Simulation& sim) {
         for (int i = 0; i < d.nxl; ++i) {
           double val = c.initial_velocity[q];
           if (noise && !(q == 2 && g.nz == 1)) val += hash_noise(q, d.i0 + i, j, d.k0 + k);
+          if (c.modes > 0.0) val += box_modes(q, i, j, k);
           (*comp[q])(i, j, k) = val;
         }
   for (size_t s = 0; s < c.scalars.size(); ++s)
