@@ -7,9 +7,13 @@
 //    u = U(y) + a sin(theta_n) + s sin(2 pi z_k / Lz) on every face has the row mean U(y) and
 //    the pooled variance a^2/2 + s^2/2 (the spatial part counts: Chan et al.'s combination),
 //    v = c sin(theta_n + phi) the covariance <u'v'> = a c cos(phi) / 2 and w = 0.
+//  - with particles, the profile's mean particle velocity is the particles' velocity averaged over
+//    the samples (fixed positions, the velocity set per sample: the flux over the fraction) and
+//    the volume fraction integrates to the particles' volume (the spreading conserves it).
 // Tolerances: 1e-13 relative, a few hundred round-offs of the sums of 1000 samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +127,60 @@ start = 0.0
     EXPECT_NEAR(std::stod(r[col("uv")]), cov_uv, 1e-13 * std::abs(cov_uv));
     EXPECT_NEAR(std::stod(r[col("uw")]), 0.0, 1e-13);
   }
+}
+
+TEST(Statistics, ParticleVelocityAndVolumeFraction) {
+  auto sim = testing::make_coupled_sim(R"([domain]
+length = [0.004, 0.008, 0.004]
+gravity = 0.0
+[grid]
+cells = [4, 8, 4]
+stretching = "tanh_bottom"
+)" + testing::kLaminarWater + testing::kFreeSlipYPeriodicXZ + R"(
+[statistics]
+[particles]
+coupling = "one_way"
+)" + testing::hand_placed_quartz("100e-6", "5e6"), MPI_COMM_SELF);
+  Simulation& s = *sim;
+  DemSystem& dem = *s.particles->dem;
+  const double r = 50e-6;
+  const Vec3 at[3] = {{0.0011, 0.0013, 0.0007}, {0.0025, 0.0052, 0.0031}, {0.0038, 0.0071, 0.0019}};
+  for (const Vec3& x : at) dem.add_particle(r, 0, x, {0, 0, 0});
+  s.statistics = make_statistics(s);
+  const int n = 10;
+  Vec3 sum{0, 0, 0};
+  for (int t = 0; t < n; ++t) {
+    const Vec3 v{0.1 + 0.01 * t, -0.02 * t, 0.003 * t * t};
+    for (std::size_t q = 0; q < dem.particles().n_local; ++q) dem.particles().vel[q] = v;
+    sum = sum + v;
+    s.st.time = 0.01 * (t + 1);
+    sample_statistics(s, 1e-12);
+  }
+  const std::string dir = std::filesystem::temp_directory_path() / ("turbid_statistics_p_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_statistics(s, dir, "final");
+  std::vector<std::string> header;
+  const auto rows = read_csv(dir + "/statistics/profiles_final.csv", header);
+  std::filesystem::remove_all(dir);
+  const Grid& g = s.grid;
+  ASSERT_EQ(rows.size(), std::size_t(g.ny));
+  auto value = [&](std::size_t row, const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return std::stod(rows[row][std::size_t(it - header.begin())]);
+  };
+  double volume = 0.0;
+  const Vec3 mean{sum.x / n, sum.y / n, sum.z / n};
+  for (int j = 0; j < g.ny; ++j) {
+    const double eps = value(std::size_t(j), "particle_volume_fraction");
+    volume += eps * g.lx * g.lz * g.dyf[j];
+    if (eps == 0.0) continue;
+    EXPECT_NEAR(value(std::size_t(j), "particle_u"), mean.x, 1e-13 * std::abs(mean.x));
+    EXPECT_NEAR(value(std::size_t(j), "particle_v"), mean.y, 1e-13 * std::abs(mean.y));
+    EXPECT_NEAR(value(std::size_t(j), "particle_w"), mean.z, 1e-13 * std::abs(mean.z));
+  }
+  const double expected = 3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  EXPECT_NEAR(volume, expected, 1e-12 * expected);
 }
 
 }  // namespace
