@@ -295,10 +295,7 @@ std::string state_file(const std::string& dir, int rank) {
 void write_statistics_state(const Simulation& sim, const std::string& checkpoint_dir) {
   const FlowStatistics& s = *sim.statistics;
   const Decomp& d = sim.decomp;
-  const std::string path = state_file(checkpoint_dir, d.rank);
-  {
-    std::ofstream file(path, std::ios::binary);
-    if (!file) throw std::runtime_error(os_error("cannot create checkpoint file " + path));
+  write_binary_durable(state_file(checkpoint_dir, d.rank), [&](std::ostream& file) {
     BinaryWriter w{file};
     file.write(kMagic, sizeof kMagic);
     for (int v : {d.i0, d.nxl, d.k0, d.nzl, sim.grid.ny}) w.put(std::int32_t(v));
@@ -310,10 +307,7 @@ void write_statistics_state(const Simulation& sim, const std::string& checkpoint
     w.put(s.last_time);
     w.put_vec(s.moments.mean);
     w.put_vec(s.moments.comoment);
-    file.flush();
-    if (!file) throw std::runtime_error(os_error("cannot write checkpoint file " + path));
-  }
-  sync_file(path);
+  });
 }
 
 void read_statistics_state(Simulation& sim, const std::string& checkpoint_dir) {

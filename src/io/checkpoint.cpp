@@ -92,10 +92,7 @@ std::string readable_checkpoint(const std::string& checkpoint_dir) {
 
 void write_rank_files(const Simulation& sim, const RunProgress& prog, const std::string& tmp) {
   const Decomp& d = sim.decomp;
-  const std::string path = rank_file(tmp, d.rank);
-  {
-    std::ofstream file(path, std::ios::binary);
-    if (!file) throw std::runtime_error(os_error("cannot create checkpoint file " + path));
+  write_binary_durable(rank_file(tmp, d.rank), [&](std::ostream& file) {
     BinaryWriter w{file};
     file.write(kMagic, sizeof kMagic);
     w.put(std::int32_t(sim.grid.nx));
@@ -137,20 +134,9 @@ void write_rank_files(const Simulation& sim, const RunProgress& prog, const std:
       w.put(t);
       w.put_str(name);
     }
-    file.flush();
-    if (!file) throw std::runtime_error(os_error("cannot write checkpoint file " + path));
-  }
-  sync_file(path);
-  if (sim.particles) {
-    const std::string ppath = particle_file(tmp, d.rank);
-    {
-      std::ofstream pf(ppath, std::ios::binary);
-      sim.particles->dem->write_state(pf);
-      pf.flush();
-      if (!pf) throw std::runtime_error(os_error("cannot write checkpoint file " + ppath));
-    }
-    sync_file(ppath);
-  }
+  });
+  if (sim.particles)
+    write_binary_durable(particle_file(tmp, d.rank), [&](std::ostream& pf) { sim.particles->dem->write_state(pf); });
   if (sim.statistics) write_statistics_state(sim, tmp);
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
 #include "core/config_reader.hpp"
 
@@ -80,6 +81,17 @@ void sync_path(const std::string& path, int flags, const char* what) {
 }  // namespace
 
 void sync_file(const std::string& path) { sync_path(path, O_RDONLY, "file"); }
+
+void write_binary_durable(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  {
+    std::ofstream file(path, std::ios::binary);
+    if (!file) throw std::runtime_error(os_error("cannot create checkpoint file " + path));
+    write(file);
+    file.flush();
+    if (!file) throw std::runtime_error(os_error("cannot write checkpoint file " + path));
+  }
+  sync_file(path);
+}
 void sync_folder(const std::string& path) { sync_path(path, O_RDONLY | O_DIRECTORY, "folder"); }
 
 }  // namespace turbid

@@ -29,6 +29,8 @@ void on_every_rank(MPI_Comm comm, const std::function<void()>& part);
 // call returns. Failures throw std::runtime_error naming the file and the system's reason.
 void write_file_durable(const std::string& path, const std::string& data);
 void sync_file(const std::string& path);    // fsync of a file written by other means
+// A binary checkpoint file: created, filled by write(stream), flushed, checked and fsynced.
+void write_binary_durable(const std::string& path, const std::function<void(std::ostream&)>& write);
 void sync_folder(const std::string& path);  // fsync of a folder: its entries (renames, new files)
 
 // "what: the system's reason" from errno, for the messages.

@@ -73,6 +73,19 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path, std::vec
   return rows;
 }
 
+// Writes the statistics of sim into a temporary run folder and reads back profiles_final.csv
+// (its header into header); fields: whether fields_final.pvtr was written too.
+std::vector<std::vector<std::string>> final_profiles(const Simulation& sim, std::vector<std::string>& header,
+                                                     bool* fields = nullptr) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("turbid_statistics_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_statistics(sim, dir, "final");
+  auto rows = read_csv(dir + "/statistics/profiles_final.csv", header);
+  if (fields) *fields = std::filesystem::exists(dir + "/statistics/fields_final.pvtr");
+  std::filesystem::remove_all(dir);
+  return rows;
+}
+
 TEST(Statistics, ProfilesPoolTimeAndThePeriodicDirections) {
   auto sim = testing::make_sim(R"([domain]
 length = [1.0, 0.4, 0.5]
@@ -101,13 +114,10 @@ start = 0.0
     s.st.time = 0.01 * (t + 1);
     sample_statistics(s, 1e-12);
   }
-  const std::string dir = std::filesystem::temp_directory_path() / ("turbid_statistics_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  write_statistics(s, dir, "final");
   std::vector<std::string> header;
-  const auto rows = read_csv(dir + "/statistics/profiles_final.csv", header);
-  EXPECT_TRUE(std::filesystem::exists(dir + "/statistics/fields_final.pvtr"));
-  std::filesystem::remove_all(dir);
+  bool fields = false;
+  const auto rows = final_profiles(s, header, &fields);
+  EXPECT_TRUE(fields);
   ASSERT_EQ(rows.size(), std::size_t(g.ny));
   auto col = [&](const std::string& name) {
     for (std::size_t q = 0; q < header.size(); ++q)
@@ -156,12 +166,8 @@ coupling = "one_way"
     s.st.time = 0.01 * (t + 1);
     sample_statistics(s, 1e-12);
   }
-  const std::string dir = std::filesystem::temp_directory_path() / ("turbid_statistics_p_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  write_statistics(s, dir, "final");
   std::vector<std::string> header;
-  const auto rows = read_csv(dir + "/statistics/profiles_final.csv", header);
-  std::filesystem::remove_all(dir);
+  const auto rows = final_profiles(s, header);
   const Grid& g = s.grid;
   ASSERT_EQ(rows.size(), std::size_t(g.ny));
   auto value = [&](std::size_t row, const std::string& name) {
