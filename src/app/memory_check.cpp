@@ -46,7 +46,7 @@ double estimated_bytes_per_rank(const Config& c, int ranks, const FlowParticles*
   if (particles) bytes += kBytesPerParticle * expected_particles(*particles, c.t_end) / ranks;
   // [statistics]: a mean per quantity (u, v, w, p, nu_t, the scalars, 4 of the particles) and 6
   // co-moments per cell of the block (diagnostics/statistics.hpp), 4 particle fields with ghosts.
-  if (c.statistics.enabled && c.solve_fluid)
+  if (c.statistics.enabled)
     bytes += 8.0 * (nxl * g.ny * nzl * (11.0 + double(c.scalars.size()) + (particles ? 4.0 : 0.0)) +
                     (particles ? 4.0 * cells : 0.0));
   return bytes;

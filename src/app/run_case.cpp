@@ -288,7 +288,7 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
     }
   }
   DemSystem* dem = sim.particles ? sim.particles->dem.get() : nullptr;
-  if (cfg.statistics.enabled && cfg.solve_fluid) sim.statistics = make_statistics(sim);
+  if (cfg.statistics.enabled) sim.statistics = make_statistics(sim);
   RunProgress prog;
   if (restarted) {
     // Every rank reads its file; a checkpoint that does not fit (grid, ranks, process grid,

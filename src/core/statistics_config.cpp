@@ -10,6 +10,9 @@ namespace turbid {
 
 void parse_statistics(TableReader& root, Config& c) {
   if (!root.has("statistics")) return;
+  if (!c.solve_fluid)
+    throw ConfigError("key 'statistics': the statistics are the water's; a particle-only case (fluid.solve = false) has "
+                      "none (remove the section)");
   TableReader s = root.table("statistics");
   StatisticsConfig& st = c.statistics;
   st.enabled = true;

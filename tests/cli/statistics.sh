@@ -5,7 +5,8 @@
 #  - 1 and 2 ranks agree to round-off (1e-9 relative in every profile column, r.m.s. included);
 #  - the sampling window and interval: the count of samples follows start and interval;
 #  - bad input: a window starting at or after time.end, a station outside the domain, stations
-#    on a periodic x: exit 2 naming the key and the allowed range, nothing written.
+#    on a periodic x, statistics in a particle-only case: exit 2 naming the key and the allowed
+#    range, nothing written.
 source "$(dirname "$0")/common.inc"
 CASE=$SRC/bench/channel/case.toml
 COMMON=(--set grid.cells=[16,12,16] --set output.plots=false -q --set statistics.start=0.0)
@@ -69,4 +70,6 @@ expect_in_stderr "[0, 0.6]"
 [ ! -e bad2 ] && pass "nothing written" || fail "output folder created despite bad input"
 expect_status 2 "stations on a periodic x" -- "$TURBID" check "$CASE" --set statistics.start=0 --set "statistics.stations=[0.1]"
 expect_in_stderr "statistics.stations"
+expect_status 2 "statistics in a particle-only case" -- "$TURBID" check "$SRC/cases/dem_settle_box/case.toml" --set statistics.start=0
+expect_in_stderr "key 'statistics'"
 finish
