@@ -7,6 +7,8 @@
 
 #include <toml++/toml.h>
 
+#include "core/statistics_config.hpp"
+
 namespace turbid {
 
 enum class FaceType { Wall, FreeSlip, Periodic, Inflow, Outflow };
@@ -97,6 +99,7 @@ struct Config {
   // [initial]
   std::array<double, 3> initial_velocity{0, 0, 0};
   double perturbation = 0.0;  // amplitude [m/s] of random velocity noise
+  double modes = 0.0;         // amplitude [m/s] of smooth box-scale modes (a channel's transition)
   long seed = 1;
   // [diagnostics]
   std::string front_scalar;       // scalar whose front is tracked (empty: none)
@@ -112,6 +115,8 @@ struct Config {
   double snapshot_interval = 0.0;  // field snapshots [s], 0: only at the end
   double checkpoint_interval = 0.0;  // [s] of simulated time, 0: only at the end
   bool plots = true;
+  // [statistics]: time statistics of the flow (core/statistics_config.hpp)
+  StatisticsConfig statistics;
   // [particles]: Lagrangian particles in the flow (read and validated by coupling/particles_setup)
   bool particles = false;
   // Accepted but doubtful settings, each naming its key (a settling law outside its range, sample
