@@ -69,7 +69,7 @@ struct Bracket {
   int i;
   double t;
 };
-Bracket uniform_bracket(double s, int lo, int hi) {
+[[gnu::always_inline]] inline Bracket uniform_bracket(double s, int lo, int hi) {
   int i = static_cast<int>(std::floor(s));
   i = std::clamp(i, lo, hi - 1);
   return {i, s - i};
@@ -86,12 +86,14 @@ Bracket stretched_bracket(double y, int lo, int hi, Node node) {
   return {a, t};
 }
 
-double trilinear(const Field& f, const Bracket& x, const Bracket& y, const Bracket& z) {
+[[gnu::always_inline]] inline double trilinear(const Field& f, const Bracket& x, const Bracket& y, const Bracket& z) {
   auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
-  const double c00 = lerp(f(x.i, y.i, z.i), f(x.i + 1, y.i, z.i), x.t);
-  const double c10 = lerp(f(x.i, y.i + 1, z.i), f(x.i + 1, y.i + 1, z.i), x.t);
-  const double c01 = lerp(f(x.i, y.i, z.i + 1), f(x.i + 1, y.i, z.i + 1), x.t);
-  const double c11 = lerp(f(x.i, y.i + 1, z.i + 1), f(x.i + 1, y.i + 1, z.i + 1), x.t);
+  const double* q = f.data() + f.idx(x.i, y.i, z.i);
+  const std::ptrdiff_t sy = f.sy, sz = f.sz;
+  const double c00 = lerp(q[0], q[1], x.t);
+  const double c10 = lerp(q[sy], q[sy + 1], x.t);
+  const double c01 = lerp(q[sz], q[sz + 1], x.t);
+  const double c11 = lerp(q[sy + sz], q[sy + sz + 1], x.t);
   return lerp(lerp(c00, c10, y.t), lerp(c01, c11, y.t), z.t);
 }
 
@@ -100,7 +102,7 @@ double trilinear(const Field& f, const Bracket& x, const Bracket& y, const Brack
 struct NodeBrackets {
   Bracket xc, xf, yc, yf, zc, zf;
 };
-NodeBrackets brackets_at(const Grid& g, const Decomp& d, const Vec3& x) {
+[[gnu::always_inline]] inline NodeBrackets brackets_at(const Grid& g, const Decomp& d, const Vec3& x) {
   const int ng = g.ng;
   // Local coordinates in cells; node index ranges stay inside the ghosted arrays.
   const double sx = x.x / g.dx - d.i0, sz = x.z / g.dz - d.k0;
@@ -131,14 +133,22 @@ Bracket inside(Bracket b, int offset, int lo, int hi, bool periodic) {
   return b;
 }
 
-void spread(Field& f, const Bracket& x, const Bracket& y, const Bracket& z, double value) {
-  const double wx[2] = {1 - x.t, x.t}, wy[2] = {1 - y.t, y.t}, wz[2] = {1 - z.t, z.t};
-  for (int c = 0; c < 2; ++c)
-    for (int b = 0; b < 2; ++b)
-      for (int a = 0; a < 2; ++a) {
-        const double w = wx[a] * wy[b] * wz[c];
-        if (w != 0.0) f(x.i + a, y.i + b, z.i + c) += w * value;
-      }
+// The eight nodes of the bracket get their weights times value (a node of weight zero, beyond a
+// wall or an open face, gets +-0: the ghosted array holds it, and it changes nothing).
+[[gnu::always_inline]] inline void spread(Field& f, const Bracket& x, const Bracket& y, const Bracket& z, double value) {
+  double* q = f.data() + f.idx(x.i, y.i, z.i);
+  const std::ptrdiff_t sy = f.sy, sz = f.sz;
+  const double vx1 = x.t * value, vx0 = value - vx1;  // value (1 - t_x), value t_x
+  const double wy0 = 1 - y.t, wz0 = 1 - z.t;
+  const double w00 = wy0 * wz0, w10 = y.t * wz0, w01 = wy0 * z.t, w11 = y.t * z.t;
+  q[0] += w00 * vx0;
+  q[1] += w00 * vx1;
+  q[sy] += w10 * vx0;
+  q[sy + 1] += w10 * vx1;
+  q[sz] += w01 * vx0;
+  q[sz + 1] += w01 * vx1;
+  q[sy + sz] += w11 * vx0;
+  q[sy + sz + 1] += w11 * vx1;
 }
 
 }  // namespace
@@ -149,7 +159,7 @@ double interpolate_centres(const FluidAtParticles& f, const Field& c, const Vec3
 }
 
 namespace {
-Vec3 velocity_from(const FluidAtParticles& f, const NodeBrackets& b) {
+[[gnu::always_inline]] inline Vec3 velocity_from(const FluidAtParticles& f, const NodeBrackets& b) {
   Vec3 u{trilinear(*f.u, b.xf, b.yc, b.zc), trilinear(*f.v, b.xc, b.yf, b.zc), 0.0};
   if (f.grid->nz > 1) u.z = trilinear(*f.w, b.xc, b.yc, b.zf);
   return u;
@@ -182,9 +192,20 @@ Vec3 sgs_velocity(const FluidAtParticles& f, const ParticleStore& p, size_t i) {
   return f.nu_t ? white_sgs_velocity(f, p.pos[i], p.id[i], *f.step) : Vec3{};
 }
 
-void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r) {
+namespace {
+// fluid_relaxation for one drag law (the law's type fixed, so its factor is inlined).
+template <class Law>
+void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r, const Law& law) {
   const double nu = f.mu / f.rho;
+  const bool scaled = f.added_mass > 0, extra_forces = f.vorticity || f.fluid_acceleration;
+  if (scaled && r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
+  if (extra_forces && r.coupled.size() != p.n_local) r.coupled.assign(p.n_local, Vec3{});
+  const bool three_d = f.grid->nz > 1;
+  // A particle whose drag relaxes less than hold_below of its slip over the outer step keeps
+  // the entries of the step's first evaluation (FluidRelaxation::refresh_only).
+  const double hold_rate = r.refresh_only && r.outer_step > 0 ? f.hold_below / r.outer_step : 0.0;
   for (size_t i = 0; i < p.n_local; ++i) {
+    if (r.rate[i] < hold_rate) continue;
     const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
     const double rho_p = p.mass(i) / volume;
     const double d = p.real_diameter(i);  // a real particle's
@@ -194,31 +215,28 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     if (f.nu_t) uf += sgs_velocity(f, p, i);
     const double re = norm(uf - p.vel[i]) * d / nu;
     const double eps = f.volume_fraction ? 1.0 - trilinear(*f.volume_fraction, b.xc, b.yc, b.zc) : 1.0;
-    const double factor = std::visit([re, eps](const auto& law) { return law.factor(re, eps); }, f.drag);
+    const double factor = law.factor(re, eps);
     const double inertia = rho_p / (rho_p + f.added_mass * f.rho);
     r.u_fluid[i] = uf;
     r.rate[i] = inertia * 18.0 * f.mu * factor / (rho_p * d * d);
-    r.accel[i] = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
+    Vec3 accel = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
     if (f.grad_p) {  // and the dynamic pressure gradient, the body force that drives the flow
       const Vec3 gp{trilinear(f.grad_p[0], b.xc, b.yc, b.zc), trilinear(f.grad_p[1], b.xc, b.yc, b.zc),
-                    f.grid->nz > 1 ? trilinear(f.grad_p[2], b.xc, b.yc, b.zc) : 0.0};
-      r.accel[i] += (-f.rho / rho_p) * (gp - f.body_force);
+                    three_d ? trilinear(f.grad_p[2], b.xc, b.yc, b.zc) : 0.0};
+      accel += (-f.rho / rho_p) * (gp - f.body_force);
     }
-    if (f.added_mass > 0) {
-      if (r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
-      r.inertia[i] = inertia;
-    }
+    r.accel[i] = accel;
+    if (scaled) r.inertia[i] = inertia;
     // The forces whose reaction the water takes besides the drag's, per unit mass of a real particle.
-    if (!f.vorticity && !f.fluid_acceleration) continue;
-    if (r.coupled.size() != p.n_local) r.coupled.assign(p.n_local, Vec3{});
+    if (!extra_forces) continue;
     Vec3 extra{};
     if (f.vorticity) {
       const Vec3 omega{trilinear(f.vorticity[0], b.xc, b.yc, b.zc), trilinear(f.vorticity[1], b.xc, b.yc, b.zc),
                        trilinear(f.vorticity[2], b.xc, b.yc, b.zc)};
       const Vec3 lift = std::visit(
-          [&](const auto& law) {
-            if constexpr (std::is_same_v<std::decay_t<decltype(law)>, NoLift>) return Vec3{};
-            else return law.force(d, f.rho, f.mu, uf - p.vel[i], omega);
+          [&](const auto& l) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(l)>, NoLift>) return Vec3{};
+            else return l.force(d, f.rho, f.mu, uf - p.vel[i], omega);
           },
           f.lift);
       extra += (1.0 / (rho_p * std::numbers::pi / 6.0 * d * d * d)) * lift;
@@ -232,6 +250,11 @@ void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRe
     }
     r.coupled[i] = extra;
   }
+}
+}  // namespace
+
+void fluid_relaxation(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r) {
+  std::visit([&](const auto& law) { relax_with(f, p, r, law); }, f.drag);
 }
 
 void particle_volume_fraction(const Grid& g, const Decomp& d, const ParticleStore& p, Field& eps_p) {

@@ -143,6 +143,9 @@ struct FluidAtParticles {
   Vec3 gravity{0, -9.81, 0};
   DragLaw drag = SchillerNaumannDrag{};
   double added_mass = 0.5;  // C_A: the particle drags C_A times its volume of water along
+  // At an evaluation with FluidRelaxation::refresh_only, a particle whose rate times the outer
+  // step is below hold_below keeps its entries (0: every particle is evaluated anew).
+  double hold_below = 0.0;
   // Sub-grid dispersion (null: none): the SGS viscosity at the cell centres (ghosts valid) and
   // the fluid step's number, which picks each particle's random sub-grid velocity.
   const Field* nu_t = nullptr;

@@ -108,7 +108,9 @@ FlowParticles read_flow_particles(toml::table& doc, const Config& c) {
   fp.added_mass = d.real("added_mass", 0.5, Range::closed(0.0, 1.0));
   fp.lift = d.choice("lift", "none", {"none", "saffman_mei"});
   fp.fluid_acceleration = d.boolean("fluid_acceleration", false);
-  s.fluid_every_step = d.choice("fluid_force_update", "dem_step", {"dem_step", "fluid_step"}) == "dem_step";
+  const std::string update = d.choice("fluid_force_update", "auto", {"auto", "dem_step", "fluid_step"});
+  s.fluid_every_step = update != "fluid_step";
+  fp.fluid_hold_below = update == "auto" ? kFluidForceHoldBelow : 0.0;
   fp.bed_drag = d.choice("bed_drag", "free", {"free", "plug"});
   if (fp.bed_drag == "plug") {
     if (fp.coupling == "none") d.fail("bed_drag", "is \"plug\", but coupling = \"none\": the plug force is the water's");
@@ -318,6 +320,7 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
   f.mu = mu;
   f.gravity = ps.setup.dem.settings.gravity;
   f.added_mass = ps.setup.added_mass;
+  f.hold_below = ps.setup.fluid_hold_below;
   if (ps.setup.drag == "stokes") f.drag = StokesDrag{};
   if (ps.setup.drag == "wen_yu") f.drag = WenYuDrag{};
   if (ps.setup.drag == "di_felice") f.drag = DiFeliceDrag{};
@@ -364,6 +367,9 @@ void couple_to_fluid(ParticleSystem& ps, const Grid& g, const Decomp& d, const F
     const PlugModel plug = ps.setup.plug;
     ps.dem->set_fluid(
         [f, dem, plug](const ParticleStore& p, FluidRelaxation& r) {
+          // A particle's place in the bed changes its force: all anew, the plug forces cleared.
+          r.refresh_only = false;
+          std::fill(r.coupled.begin(), r.coupled.end(), Vec3{});
           fluid_relaxation(f, p, r);
           apply_plug_model(plug, f.rho, f.mu / f.rho, dem->in_contact(), p, r);
         },
@@ -388,7 +394,12 @@ void transfer_volume_fraction(ParticleSystem& ps, const Grid& g, const Decomp& d
 }  // namespace
 
 void start_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, const Field& p) {
-  if (ps.dense) transfer_volume_fraction(ps, g, d, ps.eps_p);
+  if (ps.dense) {
+    // The particles have not moved since the end of the last step's DEM advance: its fraction,
+    // formed there from the same particles in the same order, is this start's.
+    if (ps.eps_p_end_step == ps.dem->steps()) std::copy(ps.eps_p_end.a.begin(), ps.eps_p_end.a.end(), ps.eps_p.a.begin());
+    else transfer_volume_fraction(ps, g, d, ps.eps_p);
+  }
   update_fluid_kinematics(ps.kinematics, g, d);
   if (ps.setup.volume_filtered) {
     // grad p / eps at the cell centres: central differences inside the domain, one-sided in the
@@ -433,6 +444,7 @@ void finish_particle_source(ParticleSystem& ps, const Grid& g, const Decomp& d, 
     // velocity nodes (the mean of the two centres beside a node; 1 on the domain's boundary
     // faces: an inflow's velocity is superficial), and its rate of change over the step.
     transfer_volume_fraction(ps, g, d, ps.eps_p_end);
+    ps.eps_p_end_step = ps.dem->steps();
     FluidFraction& ff = ps.fraction;
     const Field& e = ps.eps_p_end;
     const int ng = g.ng;

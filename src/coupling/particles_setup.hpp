@@ -39,6 +39,11 @@ namespace turbid {
 // more than the packing.
 inline constexpr double kFluidFractionFloor = 0.3;
 
+// fluid_force_update = "auto": a particle keeps the water's forces of the fluid step's first
+// evaluation over its DEM sub-steps while its drag relaxes less than this fraction of its slip
+// over the fluid step (rate x dt_fluid below it); others are evaluated at every sub-step.
+inline constexpr double kFluidForceHoldBelow = 1e-3;
+
 struct FlowParticles {
   DemCase dem;                    // settings (box, faces, gravity from the flow), injectors, dt limits
   std::string coupling = "none";  // "none", "one_way", "two_way", "four_way"
@@ -50,6 +55,8 @@ struct FlowParticles {
   std::string bed_drag = "free";
   PlugModel plug;
   bool fluid_acceleration = false;        // the water's Du/Dt in the added-mass and Tchen forces
+  // fluid_force_update = "auto": the FluidAtParticles::hold_below of the coupling (0 otherwise).
+  double fluid_hold_below = 0.0;
   // The LES's unresolved velocity on the particles (coupling/sgs_dispersion.hpp): "none",
   // "white" or "langevin", with the Langevin model's C_T (T_L = C_T k / eps_sgs) and Csanady's beta.
   std::string sgs_dispersion = "none";
@@ -104,12 +111,13 @@ struct ParticleSystem {
   // cell centres.
   FluidFraction fraction;
   Field eps_p_end;
+  long eps_p_end_step = -1;  // the DEM step count at which eps_p_end was formed (-1: not yet)
   Field grad_p[3];
-  long floored_cells = 0;
+  long floored_cells = 0;  // the most cells in one step whose fluid fraction was held at the floor
   // Lift and the fluid-acceleration force: the water's vorticity and Du/Dt at the cell centres,
   // formed by start_particle_source.
   FluidKinematics kinematics;
-  Field scratch;  // a cell-centred work field (exchange_dt_limit)  // the most cells in one step whose fluid fraction was held at the floor
+  Field scratch;  // a cell-centred work field (exchange_dt_limit)
   // The water as the particles see it (couple_to_fluid), for the Langevin dispersion's update at
   // the end of each fluid step's DEM advance (finish_particle_source).
   FluidAtParticles fluid;

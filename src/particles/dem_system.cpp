@@ -152,13 +152,6 @@ void DemSystem::detach_lists() {
   lists_valid_ = false;
 }
 
-void DemSystem::inject_due() {
-  for (auto& inj : injectors_) {
-    auto c = inj.due(t_ - s_.dt, t_);
-    if (!c.empty()) insert(inj, c);
-  }
-}
-
 void DemSystem::remove_escaped() {
   long gone = 0, through_wall = 0;
   size_t kept = 0;
@@ -259,12 +252,18 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
   stats_ = compute_contact_forces(p_, pairs_, wall_list_, walls_, table_, dt);
   if (ext) ext(p_);
   if (fluid_hook_ && (s_.fluid_every_step || !fluid_current_)) {
+    // Inside an advance() with the same particles as its last evaluation the hook may keep entries.
+    const bool keep = fluid_current_ && outer_step_ > 0 && fluid_.rate.size() == p_.n_local;
     fluid_current_ = true;
-    fluid_.u_fluid.assign(p_.n_local, Vec3{});
-    fluid_.accel.assign(p_.n_local, Vec3{});
-    fluid_.rate.assign(p_.n_local, 0.0);
-    fluid_.inertia.clear();  // the hook sizes these when it scales, or has coupled forces
-    fluid_.coupled.clear();
+    fluid_.refresh_only = keep;
+    fluid_.outer_step = outer_step_;
+    if (!keep) {
+      fluid_.u_fluid.assign(p_.n_local, Vec3{});
+      fluid_.accel.assign(p_.n_local, Vec3{});
+      fluid_.rate.assign(p_.n_local, 0.0);
+      fluid_.inertia.clear();  // the hook sizes these when it scales, or has coupled forces
+      fluid_.coupled.clear();
+    }
     fluid_hook_(p_, fluid_);
     if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   }
@@ -393,11 +392,21 @@ double DemSystem::kick_drift(double h, double dt) {
 void DemSystem::finish_step(double dt, double moved2, const ExternalForce& ext) {
   t_ += dt;
   ++steps_;
-  hand_over_impulses();  // before insertion or a build changes the particles' order
-  // Every rank injects the same particles (rebuild_due_ agrees), only owners add them.
-  if (!injectors_.empty()) inject_due();
   if (part_.size > 1) MPI_Allreduce(MPI_IN_PLACE, &moved2, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
-  if (rebuild_due_ || moved2 > 0.25 * s_.skin * s_.skin) rebuild();
+  // Every rank injects the same particles (rebuild_due_ agrees), only owners add them.
+  std::vector<std::vector<Candidate>> due;
+  bool injecting = false;
+  for (auto& inj : injectors_) {
+    due.push_back(inj.due(t_ - s_.dt, t_));
+    injecting = injecting || !due.back().empty();
+  }
+  const bool build = injecting || rebuild_due_ || moved2 > 0.25 * s_.skin * s_.skin;
+  // The impulses gathered since the last hand-over go to the water before an insertion or a
+  // build changes the particles' order; between those they add up over the sub-steps.
+  if (build) hand_over_impulses();
+  for (size_t k = 0; k < injectors_.size(); ++k)
+    if (!due[k].empty()) insert(injectors_[k], due[k]);
+  if (build) rebuild();
   else if (part_.exchanges()) update_ghosts(p_, part_, ghosts_);
   forces(dt, ext);
 }
@@ -425,7 +434,9 @@ void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
   const long n = std::max(1L, static_cast<long>(std::ceil(dt_outer / s_.dt - 1e-9)));
   const double h = dt_outer / static_cast<double>(n);
   fluid_current_ = false;  // a new outer step: the water has moved on
+  outer_step_ = dt_outer;
   advance_steps(n, h, ext);
+  outer_step_ = 0;
 }
 
 void DemSystem::set_size_bins(std::vector<double> edges) {

@@ -67,11 +67,17 @@ struct DemSettings {
 // The water's force on each particle besides `accel` (drag, added mass, `coupled`) over the kicks
 // since the last hand-over has the impulse m (v_after - v_before - h a) (kg m/s), the water's
 // reaction its negative (two-way coupling, DemSystem::set_fluid's reaction hook).
+// Set by the DEM before each call of the hook: refresh_only is true where the arrays already
+// hold this outer step's entries for the same particles (an evaluation at a later sub-step of
+// the same advance(), no list build or insertion since), so the hook may keep the entries of
+// particles it judges need no new ones; outer_step is the advance()'s length (s).
 struct FluidRelaxation {
   std::vector<Vec3> u_fluid, accel;
   std::vector<double> rate, inertia;
   std::vector<Vec3> impulse;
   std::vector<Vec3> coupled;
+  bool refresh_only = false;
+  double outer_step = 0;
 };
 
 struct DemTotals {  // global over ranks
@@ -173,7 +179,6 @@ class DemSystem {
   void ensure_forces(const ExternalForce& ext);
   double kick_drift(double h, double dt);  // returns the largest squared move since the build
   void finish_step(double dt, double moved2, const ExternalForce& ext);
-  void inject_due();
   void remove_escaped();
   void detach_lists();
 
@@ -192,6 +197,7 @@ class DemSystem {
   CellBins bins_;
   ContactStats stats_;
   double t_ = 0, r_max_ = 0;
+  double outer_step_ = 0;  // the length of the advance() under way (0: outside one)
   long steps_ = 0, next_id_ = 0, injected_ = 0, removed_ = 0, unplaced_ = 0, rebuilds_ = 0;
   std::array<long, 6> removed_by_face_{};
   double removed_mass_ = 0;
