@@ -196,7 +196,7 @@ namespace {
 // fluid_relaxation for one drag law (the law's type fixed, so its factor is inlined).
 template <class Law>
 void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxation& r, const Law& law) {
-  const double nu = f.mu / f.rho;
+  const double inv_nu = f.rho / f.mu;
   const bool scaled = f.added_mass > 0, extra_forces = f.vorticity || f.fluid_acceleration;
   if (scaled && r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
   if (extra_forces && r.coupled.size() != p.n_local) r.coupled.assign(p.n_local, Vec3{});
@@ -207,23 +207,24 @@ void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxati
   for (size_t i = 0; i < p.n_local; ++i) {
     if (r.rate[i] < hold_rate) continue;
     const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
-    const double rho_p = p.mass(i) / volume;
+    const double inv_rho_p = p.inv_mass[i] * volume;  // 1 / rho_p
+    const double density_ratio = f.rho * inv_rho_p;  // rho_f / rho_p
     const double d = p.real_diameter(i);  // a real particle's
     // The particle's place among the nodes, found once for every field read at it.
     const NodeBrackets b = brackets_at(*f.grid, *f.decomp, p.pos[i]);
     Vec3 uf = velocity_from(f, b);
     if (f.nu_t) uf += sgs_velocity(f, p, i);
-    const double re = norm(uf - p.vel[i]) * d / nu;
+    const double re = norm(uf - p.vel[i]) * d * inv_nu;
     const double eps = f.volume_fraction ? 1.0 - trilinear(*f.volume_fraction, b.xc, b.yc, b.zc) : 1.0;
     const double factor = law.factor(re, eps);
-    const double inertia = rho_p / (rho_p + f.added_mass * f.rho);
+    const double inertia = 1.0 / (1.0 + f.added_mass * density_ratio);  // rho_p / (rho_p + C_A rho_f)
     r.u_fluid[i] = uf;
-    r.rate[i] = inertia * 18.0 * f.mu * factor / (rho_p * d * d);
-    Vec3 accel = (-f.rho / rho_p) * f.gravity;  // buoyancy of the displaced water
+    r.rate[i] = inertia * 18.0 * f.mu * factor * inv_rho_p / (d * d);
+    Vec3 accel = -density_ratio * f.gravity;  // buoyancy of the displaced water
     if (f.grad_p) {  // and the dynamic pressure gradient, the body force that drives the flow
       const Vec3 gp{trilinear(f.grad_p[0], b.xc, b.yc, b.zc), trilinear(f.grad_p[1], b.xc, b.yc, b.zc),
                     three_d ? trilinear(f.grad_p[2], b.xc, b.yc, b.zc) : 0.0};
-      accel += (-f.rho / rho_p) * (gp - f.body_force);
+      accel += -density_ratio * (gp - f.body_force);
     }
     r.accel[i] = accel;
     if (scaled) r.inertia[i] = inertia;
@@ -239,14 +240,14 @@ void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxati
             else return l.force(d, f.rho, f.mu, uf - p.vel[i], omega);
           },
           f.lift);
-      extra += (1.0 / (rho_p * std::numbers::pi / 6.0 * d * d * d)) * lift;
+      extra += (inv_rho_p / (std::numbers::pi / 6.0 * d * d * d)) * lift;
     }
     if (f.fluid_acceleration) {
       const Vec3 dudt{trilinear(f.fluid_acceleration[0], b.xc, b.yc, b.zc),
                       trilinear(f.fluid_acceleration[1], b.xc, b.yc, b.zc),
                       trilinear(f.fluid_acceleration[2], b.xc, b.yc, b.zc)};
       // The Tchen term's pressure part is the pressure-gradient force where that is on.
-      extra += (f.rho / rho_p * ((f.grad_p ? 0.0 : 1.0) + f.added_mass)) * dudt;
+      extra += (density_ratio * ((f.grad_p ? 0.0 : 1.0) + f.added_mass)) * dudt;
     }
     r.coupled[i] = extra;
   }

@@ -272,16 +272,30 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
 
 namespace {
 // The velocity after a kick of h under acceleration a and relaxation towards uf at `rate`, exact
-// for constant a, uf and rate (FluidRelaxation); the plain kick v + h a without drag.
+// for constant a, uf and rate (FluidRelaxation): v + e (uf - v) + (e / rate) a with
+// e = 1 - exp(-rate h); the plain kick v + h a without drag. Below rate h = 1e-3, e / (rate h) by
+// its series to the fifth order (the next term is (rate h)^5 / 720 < 2e-18: exact to round-off),
+// which needs neither exp nor a division.
 inline Vec3 relaxed_kick(const Vec3& v, const Vec3& a, const Vec3& uf, double rate, double h) {
   if (rate <= 0) return v + h * a;
-  const Vec3 terminal = uf + (1.0 / rate) * a;
-  return v + (-std::expm1(-rate * h)) * (terminal - v);
+  const double x = rate * h;
+  double e, e_over_rate;
+  if (x < 1e-3) {
+    const double q = 1.0 - 0.5 * x * (1.0 - x / 3.0 * (1.0 - 0.25 * x * (1.0 - 0.2 * x)));  // e / x
+    e = x * q;
+    e_over_rate = h * q;
+  } else {
+    e = -std::expm1(-x);
+    e_over_rate = e / rate;
+  }
+  return v + e * (uf - v) + e_over_rate * a;
 }
 }  // namespace
 
 void DemSystem::hand_over_impulses() {
   if (!reaction_hook_ || fluid_.impulse.empty()) return;
+  // The kicks gather the impulse per unit mass (v_after - v_before - h a): times the mass here.
+  for (size_t i = 0; i < p_.n_local; ++i) fluid_.impulse[i] = p_.mass(i) * fluid_.impulse[i];
   reaction_hook_(p_, fluid_.impulse);
   std::fill(fluid_.impulse.begin(), fluid_.impulse.end(), Vec3{});
 }
@@ -302,13 +316,13 @@ double DemSystem::kick_with_fixed(double h, double dt, bool drift) {
     if (fixed_material_[static_cast<size_t>(p_.material[i])]) {
       p_.vel[i] = Vec3{};
       p_.omega[i] = Vec3{};
-      if (react) fluid_.impulse[i] += (h * p_.mass(i)) * ((fluid_.rate[i] / inertia) * fluid_.u_fluid[i] + b);
+      if (react) fluid_.impulse[i] += h * ((fluid_.rate[i] / inertia) * fluid_.u_fluid[i] + b);
       continue;
     }
     const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + (fluid ? fluid_.accel[i] : Vec3{});
     const Vec3 v0 = p_.vel[i];
     p_.vel[i] = fluid ? relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h) : v0 + h * a;
-    if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+    if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
     p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     if (drift) {
       p_.pos[i] += dt * p_.vel[i];
@@ -332,7 +346,7 @@ void DemSystem::kick(double h) {
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
       const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
       p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
-      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+      if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     }
     return;
@@ -373,7 +387,7 @@ double DemSystem::kick_drift(double h, double dt) {
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
       const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
       p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
-      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+      if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.pos[i] += dt * p_.vel[i];
       moved2 = std::max(moved2, norm2(p_.pos[i] - p_.pos_at_build[i]));

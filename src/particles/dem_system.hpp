@@ -66,7 +66,8 @@ struct DemSettings {
 // (rate h >> 1) is stable and the terminal velocity w is exact.
 // The water's force on each particle besides `accel` (drag, added mass, `coupled`) over the kicks
 // since the last hand-over has the impulse m (v_after - v_before - h a) (kg m/s), the water's
-// reaction its negative (two-way coupling, DemSystem::set_fluid's reaction hook).
+// reaction its negative (two-way coupling, DemSystem::set_fluid's reaction hook); `impulse`
+// gathers it per unit mass over the kicks and holds the impulse itself when the hook gets it.
 // Set by the DEM before each call of the hook: refresh_only is true where the arrays already
 // hold this outer step's entries for the same particles (an evaluation at a later sub-step of
 // the same advance(), no list build or insertion since), so the hook may keep the entries of

@@ -41,7 +41,9 @@ struct ParticleStore {
              int32_t mat = 0, float w = 1.0f);
   double mass(size_t i) const { return 1.0 / inv_mass[i]; }
   // The diameter of one of the real particles a parcel stands for (weight 1: its own).
-  double real_diameter(size_t i) const { return 2.0 * radius[i] / std::cbrt(static_cast<double>(weight[i])); }
+  double real_diameter(size_t i) const {
+    return weight[i] == 1 ? 2.0 * radius[i] : 2.0 * radius[i] / std::cbrt(static_cast<double>(weight[i]));
+  }
   double inertia(size_t i) const { return 1.0 / inv_inertia[i]; }
   // Copies particle src into slot dst (all properties).
   void copy(size_t dst, size_t src);
