@@ -17,7 +17,7 @@ double SchillerNaumannDrag::factor(double re, double) const {
 
 double GidaspowDrag::factor(double re, double eps) const {
   eps = std::clamp(eps, eps_min, 1.0);
-  if (eps < eps_switch) return 150.0 * (1.0 - eps) / (18.0 * eps) + 1.75 * re / 18.0;
+  if (eps < eps_switch) return (150.0 / 18.0) * (1.0 - eps) / eps + (1.75 / 18.0) * re;
   return WenYuDrag{}.factor(re, eps);
 }
 
@@ -201,11 +201,7 @@ void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxati
   if (scaled && r.inertia.size() != p.n_local) r.inertia.assign(p.n_local, 1.0);
   if (extra_forces && r.coupled.size() != p.n_local) r.coupled.assign(p.n_local, Vec3{});
   const bool three_d = f.grid->nz > 1;
-  // A particle whose drag relaxes less than hold_below of its slip over the outer step keeps
-  // the entries of the step's first evaluation (FluidRelaxation::refresh_only).
-  const double hold_rate = r.refresh_only && r.outer_step > 0 ? f.hold_below / r.outer_step : 0.0;
-  for (size_t i = 0; i < p.n_local; ++i) {
-    if (r.rate[i] < hold_rate) continue;
+  auto evaluate = [&](size_t i) {
     const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
     const double inv_rho_p = p.inv_mass[i] * volume;  // 1 / rho_p
     const double density_ratio = f.rho * inv_rho_p;  // rho_f / rho_p
@@ -229,7 +225,7 @@ void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxati
     r.accel[i] = accel;
     if (scaled) r.inertia[i] = inertia;
     // The forces whose reaction the water takes besides the drag's, per unit mass of a real particle.
-    if (!extra_forces) continue;
+    if (!extra_forces) return;
     Vec3 extra{};
     if (f.vorticity) {
       const Vec3 omega{trilinear(f.vorticity[0], b.xc, b.yc, b.zc), trilinear(f.vorticity[1], b.xc, b.yc, b.zc),
@@ -250,6 +246,20 @@ void relax_with(const FluidAtParticles& f, const ParticleStore& p, FluidRelaxati
       extra += (density_ratio * ((f.grad_p ? 0.0 : 1.0) + f.added_mass)) * dudt;
     }
     r.coupled[i] = extra;
+  };
+  // A particle whose drag relaxes less than hold_below of its slip over the outer step keeps
+  // the entries of the step's first evaluation (FluidRelaxation::refresh_only); the others are
+  // listed there and evaluated at every call.
+  const bool holding = f.hold_below > 0 && r.outer_step > 0;
+  if (r.refresh_only && holding) {
+    for (const uint32_t i : r.refresh) evaluate(i);
+    return;
+  }
+  r.refresh.clear();
+  const double hold_rate = holding ? f.hold_below / r.outer_step : 0.0;
+  for (size_t i = 0; i < p.n_local; ++i) {
+    evaluate(i);
+    if (holding && !(r.rate[i] < hold_rate)) r.refresh.push_back(static_cast<uint32_t>(i));
   }
 }
 }  // namespace

@@ -79,6 +79,7 @@ struct FluidRelaxation {
   std::vector<Vec3> coupled;
   bool refresh_only = false;
   double outer_step = 0;
+  std::vector<uint32_t> refresh{};  // the hook's own: the particles a refresh_only call evaluates
 };
 
 struct DemTotals {  // global over ranks
