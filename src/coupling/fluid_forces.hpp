@@ -118,8 +118,8 @@ using LiftLaw = std::variant<NoLift, SaffmanMeiLift>;
 // shear profile u = G y over a no-slip wall at y = 0 is differenced exactly):
 //   omega = curl uc;   Du/Dt = (uc^n - uc^(n-1)) / (t^n - t^(n-1)) + (uc^n . grad) uc^n,
 // the time derivative one fluid step behind (the particles step before the water), zero in the
-// first step of a run or after a restart (the previous velocity is not in a checkpoint). Ghosts
-// filled as fill_centre_ghosts does.
+// first step of a run or after a restart on another process grid (the checkpoint holds the
+// previous velocity per rank, io/checkpoint.cpp). Ghosts filled as fill_centre_ghosts does.
 struct FluidKinematics {
   const Field *u = nullptr, *v = nullptr, *w = nullptr;  // the water's velocity (ghosts valid)
   const double* time = nullptr;                         // the time of u, v, w

@@ -25,7 +25,8 @@ namespace {
 // and two grids can give slabs of one length: 2 x 1 and 1 x 2 on an nx = nz grid); 04: each
 // scalar's initial inventory, appended (the sediment budget of a continued run then counts from
 // the original start, not from the restart); 05: the particle snapshots' index, appended, and
-// with a [particles] section the particles in particles_NNNN.bin beside each rank file.
+// with a [particles] section the particles in particles_NNNN.bin beside each rank file (and with
+// particles.fluid_acceleration the water's last cell-centre velocity in kinematics_NNNN.bin).
 constexpr char kMagic[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '5'};
 constexpr char kMagic04[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '4'};
 constexpr char kMagic03[8] = {'T', 'U', 'R', 'B', 'C', 'K', '0', '3'};
@@ -47,6 +48,48 @@ std::string particle_file(const std::string& dir, int rank) {
   char b[40];
   std::snprintf(b, sizeof b, "/particles_%04d.bin", rank);
   return dir + b;
+}
+
+// fluid_acceleration: the water's cell-centre velocity of the step before, per rank.
+std::string kinematics_file(const std::string& dir, int rank) {
+  char b[40];
+  std::snprintf(b, sizeof b, "/kinematics_%04d.bin", rank);
+  return dir + b;
+}
+
+// The water's cell-centre velocity of the last step and its time (FluidKinematics::previous:
+// the time part of Du/Dt in the next step), with this rank's block.
+void write_kinematics(const FluidKinematics& k, const Decomp& d, const std::string& path) {
+  {
+    std::ofstream file(path, std::ios::binary);
+    if (!file) throw std::runtime_error(os_error("cannot create checkpoint file " + path));
+    BinaryWriter w{file};
+    for (const int v : {d.size, d.i0, d.k0, d.nxl, d.nzl, k.has_previous ? 1 : 0}) w.put(std::int32_t(v));
+    w.put(k.previous_time);
+    for (const Field& f : k.previous) w.put_vec(f.a);
+    file.flush();
+    if (!file) throw std::runtime_error(os_error("cannot write checkpoint file " + path));
+  }
+  sync_file(path);
+}
+
+// Takes it back where the file was written for this very block (the same ranks and process
+// grid); elsewhere, or without the file, the first step after the restart has no time part.
+void read_kinematics(FluidKinematics& k, const Decomp& d, const std::string& path) {
+  k.has_previous = false;
+  if (!fs::exists(path)) return;
+  BinaryReader r{std::ifstream(path, std::ios::binary), path};
+  int head[6];
+  for (int& v : head) v = r.get<std::int32_t>();
+  if (head[0] != d.size || head[1] != d.i0 || head[2] != d.k0 || head[3] != d.nxl || head[4] != d.nzl) return;
+  const double t = r.get<double>();
+  for (Field& f : k.previous) {
+    const std::vector<double> v = r.get_vec();
+    if (v.size() != f.a.size()) throw CorruptFile(path + " is corrupt: a velocity field of another size");
+    std::copy(v.begin(), v.end(), f.a.begin());
+  }
+  k.previous_time = t;
+  k.has_previous = head[5] != 0;
 }
 
 // The particle files of a checkpoint: particles_0000.bin on, as many as there are.
@@ -149,6 +192,8 @@ void write_rank_files(const Simulation& sim, const RunProgress& prog, const std:
       if (!pf) throw std::runtime_error(os_error("cannot write checkpoint file " + ppath));
     }
     sync_file(ppath);
+    if (sim.particles->kinematics.acceleration_on)
+      write_kinematics(sim.particles->kinematics, d, kinematics_file(tmp, d.rank));
   }
   // The FFT plans of this run (FFTW_MEASURE picks them by timing): a restart imports them so
   // that it executes exactly the same arithmetic, which bit-identity needs.
@@ -439,6 +484,8 @@ void read_checkpoint(Simulation& sim, RunProgress& prog, const std::string& chec
   if (!sim.particles && !pfiles.empty())
     throw std::runtime_error("the checkpoint holds particles, and the case has no [particles] section");
   if (sim.particles) sim.particles->dem->read_state(pfiles);
+  if (sim.particles && sim.particles->kinematics.acceleration_on)
+    read_kinematics(sim.particles->kinematics, d, kinematics_file(dir, d.rank));
 }
 
 std::string checkpoint_case_file(const std::string& checkpoint_dir) {

@@ -430,6 +430,9 @@ void DemSystem::step(double dt, const ExternalForce& ext) { advance_steps(1, dt,
 void DemSystem::advance_steps(long n, double dt, const ExternalForce& ext) {
   if (n <= 0) return;
   ensure_forces(ext);
+  // The impulses are not in a checkpoint (the hand-over at the end of an advance leaves them
+  // zero): sized here, so that the first kick after a restart is gathered too.
+  if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   // Velocity Verlet: half kick, drift, forces, half kick. The closing half kick of a step and
   // the opening half kick of the next use the same forces, so inside a run of steps they are one
   // kick of dt (one pass less over memory). Euler: whole kick before the drift, none after.

@@ -1,7 +1,8 @@
 # The particles' transfer kernel and sub-grid dispersion in a whole run: a two-way case with a
 # kernel 2.4 cells wide (particles.kernel_width) and the Langevin dispersion in a Smagorinsky LES
 # restarts bit for bit on 1 and 2 ranks (the sub-grid velocity is per-particle state in the
-# checkpoint, its random numbers a hash of id and step); the kernel lets particles wider than a
+# checkpoint, its random numbers a hash of id and step), also with the water's acceleration on
+# the particles (fluid_acceleration: the last step's velocity is in the checkpoint); the kernel lets particles wider than a
 # cell in, up to its width, and wider ones are refused with exit 2 naming the injector's key, the
 # value and the allowed range; bad dispersion and kernel keys are refused naming the key.
 source "$(dirname "$0")/common.inc"
@@ -42,7 +43,15 @@ count = 120
 diameter = 1e-3
 TOML
 
-for np in 1 2; do restart_identity $np 30 box.toml -q; done
+# (time.end = 1: the 30 steps run past the stop at 15, and the restart continues from there).
+for np in 1 2; do restart_identity $np 30 box.toml -q --set time.end=1; done
+# With the water's acceleration on the particles the checkpoint holds the last step's velocity
+# (the time part of Du/Dt), so such a restart is bit-identical too.
+mkdir -p accel && pushd accel >/dev/null
+for np in 1 2; do
+  restart_identity $np 30 ../box.toml -q --set particles.fluid_acceleration=true --set time.end=1 --set time.dt=5e-3
+done
+popd >/dev/null
 /usr/bin/python3 - straight1 <<'PY' && pass "the resolved configuration holds the dispersion and kernel keys" || fail "resolved keys"
 import sys, tomllib
 p = tomllib.load(open(sys.argv[1] + "/config.resolved.toml", "rb"))["particles"]
@@ -50,7 +59,7 @@ assert p["sgs_dispersion"] == "langevin" and p["kernel_width"] == 6e-3, p
 assert p["sgs_time_scale"] == 0.635 and p["sgs_crossing"] == 1.0, p
 PY
 # The dispersion acts: the same run without it ends elsewhere.
-"$TURBID" run box.toml -q --set time.max_steps=30 --set particles.sgs_dispersion=none --output plain >/dev/null 2>&1 \
+"$TURBID" run box.toml -q --set time.end=1 --set time.max_steps=30 --set particles.sgs_dispersion=none --output plain >/dev/null 2>&1 \
   || fail "run without dispersion"
 cmp -s plain/checkpoint/particles_0000.bin straight1/checkpoint/particles_0000.bin \
   && fail "the Langevin dispersion changed nothing" || pass "the Langevin dispersion moves the particles"
