@@ -118,8 +118,8 @@ using LiftLaw = std::variant<NoLift, SaffmanMeiLift>;
 // shear profile u = G y over a no-slip wall at y = 0 is differenced exactly):
 //   omega = curl uc;   Du/Dt = (uc^n - uc^(n-1)) / (t^n - t^(n-1)) + (uc^n . grad) uc^n,
 // the time derivative one fluid step behind (the particles step before the water), zero in the
-// first step of a run or after a restart (the previous velocity is not in a checkpoint). Ghosts
-// filled as fill_centre_ghosts does.
+// first step of a run or after a restart on another process grid (the checkpoint holds the
+// previous velocity per rank, io/checkpoint.cpp). Ghosts filled as fill_centre_ghosts does.
 struct FluidKinematics {
   const Field *u = nullptr, *v = nullptr, *w = nullptr;  // the water's velocity (ghosts valid)
   const double* time = nullptr;                         // the time of u, v, w
@@ -143,6 +143,9 @@ struct FluidAtParticles {
   Vec3 gravity{0, -9.81, 0};
   DragLaw drag = SchillerNaumannDrag{};
   double added_mass = 0.5;  // C_A: the particle drags C_A times its volume of water along
+  // At an evaluation with FluidRelaxation::refresh_only, a particle whose rate times the outer
+  // step is below hold_below keeps its entries (0: every particle is evaluated anew).
+  double hold_below = 0.0;
   // Sub-grid dispersion (null: none): the SGS viscosity at the cell centres (ghosts valid) and
   // the fluid step's number, which picks each particle's random sub-grid velocity.
   const Field* nu_t = nullptr;

@@ -152,13 +152,6 @@ void DemSystem::detach_lists() {
   lists_valid_ = false;
 }
 
-void DemSystem::inject_due() {
-  for (auto& inj : injectors_) {
-    auto c = inj.due(t_ - s_.dt, t_);
-    if (!c.empty()) insert(inj, c);
-  }
-}
-
 void DemSystem::remove_escaped() {
   long gone = 0, through_wall = 0;
   size_t kept = 0;
@@ -259,12 +252,18 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
   stats_ = compute_contact_forces(p_, pairs_, wall_list_, walls_, table_, dt);
   if (ext) ext(p_);
   if (fluid_hook_ && (s_.fluid_every_step || !fluid_current_)) {
+    // Inside an advance() with the same particles as its last evaluation the hook may keep entries.
+    const bool keep = fluid_current_ && outer_step_ > 0 && fluid_.rate.size() == p_.n_local;
     fluid_current_ = true;
-    fluid_.u_fluid.assign(p_.n_local, Vec3{});
-    fluid_.accel.assign(p_.n_local, Vec3{});
-    fluid_.rate.assign(p_.n_local, 0.0);
-    fluid_.inertia.clear();  // the hook sizes these when it scales, or has coupled forces
-    fluid_.coupled.clear();
+    fluid_.refresh_only = keep;
+    fluid_.outer_step = outer_step_;
+    if (!keep) {
+      fluid_.u_fluid.assign(p_.n_local, Vec3{});
+      fluid_.accel.assign(p_.n_local, Vec3{});
+      fluid_.rate.assign(p_.n_local, 0.0);
+      fluid_.inertia.clear();  // the hook sizes these when it scales, or has coupled forces
+      fluid_.coupled.clear();
+    }
     fluid_hook_(p_, fluid_);
     if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   }
@@ -273,16 +272,30 @@ void DemSystem::forces(double dt, const ExternalForce& ext) {
 
 namespace {
 // The velocity after a kick of h under acceleration a and relaxation towards uf at `rate`, exact
-// for constant a, uf and rate (FluidRelaxation); the plain kick v + h a without drag.
+// for constant a, uf and rate (FluidRelaxation): v + e (uf - v) + (e / rate) a with
+// e = 1 - exp(-rate h); the plain kick v + h a without drag. Below rate h = 1e-3, e / (rate h) by
+// its series to the fifth order (the next term is (rate h)^5 / 720 < 2e-18: exact to round-off),
+// which needs neither exp nor a division.
 inline Vec3 relaxed_kick(const Vec3& v, const Vec3& a, const Vec3& uf, double rate, double h) {
   if (rate <= 0) return v + h * a;
-  const Vec3 terminal = uf + (1.0 / rate) * a;
-  return v + (-std::expm1(-rate * h)) * (terminal - v);
+  const double x = rate * h;
+  double e, e_over_rate;
+  if (x < 1e-3) {
+    const double q = 1.0 - 0.5 * x * (1.0 - x / 3.0 * (1.0 - 0.25 * x * (1.0 - 0.2 * x)));  // e / x
+    e = x * q;
+    e_over_rate = h * q;
+  } else {
+    e = -std::expm1(-x);
+    e_over_rate = e / rate;
+  }
+  return v + e * (uf - v) + e_over_rate * a;
 }
 }  // namespace
 
 void DemSystem::hand_over_impulses() {
   if (!reaction_hook_ || fluid_.impulse.empty()) return;
+  // The kicks gather the impulse per unit mass (v_after - v_before - h a): times the mass here.
+  for (size_t i = 0; i < p_.n_local; ++i) fluid_.impulse[i] = p_.mass(i) * fluid_.impulse[i];
   reaction_hook_(p_, fluid_.impulse);
   std::fill(fluid_.impulse.begin(), fluid_.impulse.end(), Vec3{});
 }
@@ -303,13 +316,13 @@ double DemSystem::kick_with_fixed(double h, double dt, bool drift) {
     if (fixed_material_[static_cast<size_t>(p_.material[i])]) {
       p_.vel[i] = Vec3{};
       p_.omega[i] = Vec3{};
-      if (react) fluid_.impulse[i] += (h * p_.mass(i)) * ((fluid_.rate[i] / inertia) * fluid_.u_fluid[i] + b);
+      if (react) fluid_.impulse[i] += h * ((fluid_.rate[i] / inertia) * fluid_.u_fluid[i] + b);
       continue;
     }
     const Vec3 a = p_.inv_mass[i] * p_.force[i] + g + (fluid ? fluid_.accel[i] : Vec3{});
     const Vec3 v0 = p_.vel[i];
     p_.vel[i] = fluid ? relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h) : v0 + h * a;
-    if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+    if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
     p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     if (drift) {
       p_.pos[i] += dt * p_.vel[i];
@@ -333,7 +346,7 @@ void DemSystem::kick(double h) {
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
       const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
       p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
-      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+      if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
     }
     return;
@@ -374,7 +387,7 @@ double DemSystem::kick_drift(double h, double dt) {
       const double inertia = scaled ? fluid_.inertia[i] : 1.0;
       const Vec3 b = coupled ? fluid_.coupled[i] : Vec3{};
       p_.vel[i] = relaxed_kick(v0, inertia * (a + b), fluid_.u_fluid[i], fluid_.rate[i], h);
-      if (react) fluid_.impulse[i] += p_.mass(i) * (p_.vel[i] - v0 - h * a);
+      if (react) fluid_.impulse[i] += p_.vel[i] - v0 - h * a;
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.pos[i] += dt * p_.vel[i];
       moved2 = std::max(moved2, norm2(p_.pos[i] - p_.pos_at_build[i]));
@@ -393,11 +406,21 @@ double DemSystem::kick_drift(double h, double dt) {
 void DemSystem::finish_step(double dt, double moved2, const ExternalForce& ext) {
   t_ += dt;
   ++steps_;
-  hand_over_impulses();  // before insertion or a build changes the particles' order
-  // Every rank injects the same particles (rebuild_due_ agrees), only owners add them.
-  if (!injectors_.empty()) inject_due();
   if (part_.size > 1) MPI_Allreduce(MPI_IN_PLACE, &moved2, 1, MPI_DOUBLE, MPI_MAX, part_.comm);
-  if (rebuild_due_ || moved2 > 0.25 * s_.skin * s_.skin) rebuild();
+  // Every rank injects the same particles (rebuild_due_ agrees), only owners add them.
+  std::vector<std::vector<Candidate>> due;
+  bool injecting = false;
+  for (auto& inj : injectors_) {
+    due.push_back(inj.due(t_ - s_.dt, t_));
+    injecting = injecting || !due.back().empty();
+  }
+  const bool build = injecting || rebuild_due_ || moved2 > 0.25 * s_.skin * s_.skin;
+  // The impulses gathered since the last hand-over go to the water before an insertion or a
+  // build changes the particles' order; between those they add up over the sub-steps.
+  if (build) hand_over_impulses();
+  for (size_t k = 0; k < injectors_.size(); ++k)
+    if (!due[k].empty()) insert(injectors_[k], due[k]);
+  if (build) rebuild();
   else if (part_.exchanges()) update_ghosts(p_, part_, ghosts_);
   forces(dt, ext);
 }
@@ -407,6 +430,9 @@ void DemSystem::step(double dt, const ExternalForce& ext) { advance_steps(1, dt,
 void DemSystem::advance_steps(long n, double dt, const ExternalForce& ext) {
   if (n <= 0) return;
   ensure_forces(ext);
+  // The impulses are not in a checkpoint (the hand-over at the end of an advance leaves them
+  // zero): sized here, so that the first kick after a restart is gathered too.
+  if (reaction_hook_ && fluid_.impulse.size() != p_.n_local) fluid_.impulse.assign(p_.n_local, Vec3{});
   // Velocity Verlet: half kick, drift, forces, half kick. The closing half kick of a step and
   // the opening half kick of the next use the same forces, so inside a run of steps they are one
   // kick of dt (one pass less over memory). Euler: whole kick before the drift, none after.
@@ -425,7 +451,9 @@ void DemSystem::advance(double dt_outer, const ExternalForce& ext) {
   const long n = std::max(1L, static_cast<long>(std::ceil(dt_outer / s_.dt - 1e-9)));
   const double h = dt_outer / static_cast<double>(n);
   fluid_current_ = false;  // a new outer step: the water has moved on
+  outer_step_ = dt_outer;
   advance_steps(n, h, ext);
+  outer_step_ = 0;
 }
 
 void DemSystem::set_size_bins(std::vector<double> edges) {
