@@ -16,16 +16,9 @@
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
-RES=quick OUT=$ROOT/runs/hybrid_study
-if [ $# -gt 0 ] && [ "$1" != "--" ]; then RES=$1; shift; fi
-if [ $# -gt 0 ] && [ "$1" != "--" ]; then OUT=$1; shift; fi
-if [ $# -gt 0 ]; then
-  [ "$1" = "--" ] || { echo "$0: unexpected argument '$1' (turbid options go after --)" >&2; exit 2; }
-  shift
-fi
-EXTRA=("$@")
-TURBID=${TURBID:-$ROOT/build/turbid}
-MPIEXEC=${MPIEXEC:-mpiexec}
+# study_arguments, run_one: scripts/study_runs.sh.
+source "$ROOT/scripts/study_runs.sh"
+study_arguments quick "$ROOT/runs/hybrid_study" "$@"
 NP=${NP:-$(nproc)}
 JOBS=${JOBS:-1}
 case $RES in
@@ -36,8 +29,6 @@ esac
 GRID+=(--set diagnostics.front_scalar=fine_1 --set output.snapshot_interval=0)
 [ "$(id -u)" = 0 ] && MPIEXEC="$MPIEXEC --allow-run-as-root --oversubscribe"
 mkdir -p "$OUT"
-source "$ROOT/scripts/study_runs.sh"
-trap 'echo "interrupted: the runs write their checkpoints; the same command continues the study" >&2; wait; exit 130' INT
 
 GROUPS_UM=(1 2.3 5.2 12 25 50 100 200)
 # The options of the run with cut $1 [um] (>= 200: every size Eulerian).

@@ -20,16 +20,9 @@
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
-RES=coarse OUT=$ROOT/runs/paper_channel_study
-if [ $# -gt 0 ] && [ "$1" != "--" ]; then RES=$1; shift; fi
-if [ $# -gt 0 ] && [ "$1" != "--" ]; then OUT=$1; shift; fi
-if [ $# -gt 0 ]; then
-  [ "$1" = "--" ] || { echo "$0: unexpected argument '$1' (turbid options go after --)" >&2; exit 2; }
-  shift
-fi
-EXTRA=("$@")
-TURBID=${TURBID:-$ROOT/build/turbid}
-MPIEXEC=${MPIEXEC:-mpiexec}
+# study_arguments, run_one: scripts/study_runs.sh.
+source "$ROOT/scripts/study_runs.sh"
+study_arguments coarse "$ROOT/runs/paper_channel_study" "$@"
 case $RES in
   coarse) GRID=(); JOBS=${JOBS:-2}; NP=${NP:-1} ;;
   paper) GRID=(--set "grid.cells=[1211,75,31]" --set time.end=200 --set "diagnostics.sample_times=[20.0,40.0,200.0]")
@@ -37,10 +30,6 @@ case $RES in
   *) echo "usage: $0 [coarse|paper] [OUTPUT_DIR] [-- extra turbid options]" >&2; exit 2 ;;
 esac
 mkdir -p "$OUT"
-# run_status, run_one: scripts/study_runs.sh (reads HERE, OUT, TURBID, GRID, EXTRA, NP, MPIEXEC).
-source "$ROOT/scripts/study_runs.sh"
-# Ctrl-C reaches every run, which writes its checkpoint and stops: wait for them.
-trap 'echo "interrupted: the runs write their checkpoints; the same command continues the study" >&2; wait; exit 130' INT
 START=$(date +%s)
 RUNS=("none:0" "d005:5e-6" "d012:12e-6" "d020:20e-6" "d030:30e-6" "d040:40e-6" "d050:50e-6" "d100:100e-6")
 status=0
