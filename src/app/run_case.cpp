@@ -453,9 +453,10 @@ int run_case(toml::table& doc, const RunOptions& opt, MPI_Comm comm, const std::
   const bool settling_classes = !sim.sediment.settling.empty();
   auto sample = [&](const std::string& tag) {
     if (fluid) write_sediment_sample(sim, dir, tag, c_edge);
-    if (fluid && n_bins > 0) write_particle_sample(sim, dir, tag, cfg.particle_bed_speed);
-    if (fluid && dem) write_particle_positions(sim, dir, tag, cfg.particle_bed_speed);
-    if (fluid && (settling_classes || dem)) write_bed_sample(sim, dir, tag, cfg.particle_bed_speed, cfg.bed_porosity);
+    const std::vector<uint8_t> bed = dem ? particles_on_bed(*dem, cfg.particle_bed_speed) : std::vector<uint8_t>{};
+    if (fluid && n_bins > 0) write_particle_sample(sim, dir, tag, bed);
+    if (fluid && dem) write_particle_positions(sim, dir, tag, bed);
+    if (fluid && (settling_classes || dem)) write_bed_sample(sim, dir, tag, bed, cfg.bed_porosity);
     if (sim.statistics) write_statistics(sim, dir, tag);
   };
 

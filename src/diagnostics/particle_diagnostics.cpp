@@ -73,12 +73,12 @@ std::vector<double> particle_deposit_maps(const Simulation& sim, const std::vect
   return map;
 }
 
-void write_particle_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed) {
+void write_particle_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                           const std::vector<uint8_t>& bed) {
   const Grid& g = sim.grid;
   const DemSystem& dem = *sim.particles->dem;
   const std::vector<double>& edges = dem.size_bin_edges();
   const size_t nb = dem.injected_mass_by_bin().size(), nx = size_t(g.nx), cells = nx * size_t(g.nz);
-  const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
   const std::vector<double> maps = particle_deposit_maps(sim, bed);
   // Suspended load per unit width per bin and x column.
   std::vector<double> qs(nb * nx, 0.0);
@@ -149,8 +149,9 @@ std::vector<double> gather_particles(const Simulation& sim, const std::vector<ui
 
 }  // namespace
 
-void write_particle_positions(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed) {
-  const std::vector<double> all = gather_particles(sim, particles_on_bed(*sim.particles->dem, bed_speed));
+void write_particle_positions(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                              const std::vector<uint8_t>& bed) {
+  const std::vector<double> all = gather_particles(sim, bed);
   if (sim.decomp.rank != 0) return;
   std::ostringstream o;
   o.precision(7);
@@ -164,8 +165,8 @@ void write_particle_positions(const Simulation& sim, const std::string& run_dir,
   write_file_atomic(dir + "/particles_" + tag + ".csv", o.str());
 }
 
-void write_bed_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed,
-                      double porosity) {
+void write_bed_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                      const std::vector<uint8_t>& bed, double porosity) {
   const Grid& g = sim.grid;
   const size_t cells = size_t(g.nx) * size_t(g.nz);
   // mass per area of the classes, of the particles; solid volume per area of each
@@ -180,7 +181,6 @@ void write_bed_sample(const Simulation& sim, const std::string& run_dir, const s
   }
   if (sim.particles) {
     const DemSystem& dem = *sim.particles->dem;
-    const std::vector<uint8_t> bed = particles_on_bed(dem, bed_speed);
     const ParticleStore& p = dem.particles();
     const auto& materials = dem.settings().materials;
     const double area = g.dx * g.dz;

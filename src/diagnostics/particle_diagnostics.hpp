@@ -38,17 +38,21 @@ ParticleBinBudget particle_bin_budget(const DemSystem& dem, double bed_speed);  
 // every rank gets it).
 std::vector<double> particle_deposit_maps(const Simulation& sim, const std::vector<uint8_t>& bed);
 
+// The writers below take the local particles' bed flags (particles_on_bed), formed once per sample.
 // Writes RUN/samples/particle_deposit_<tag>.csv and particle_channel_<tag>.csv. Collective.
-void write_particle_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed);
+void write_particle_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                           const std::vector<uint8_t>& bed);
 
 // Writes RUN/samples/particles_<tag>.csv: every particle's position, real diameter, age (time
 // since injection) and whether it is on the bed (rank 0 writes what it gathers). Collective.
-void write_particle_positions(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed);
+void write_particle_positions(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                              const std::vector<uint8_t>& bed);
 
 // Writes RUN/samples/bed_<tag>.csv: per (x, z) bed cell the deposited mass per area of the
 // Eulerian classes (all settling classes) and of the particles on the bed (all sizes), and the
-// thickness of each, mass / (rho_s (1 - porosity)), and their sum. Collective.
-void write_bed_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag, double bed_speed,
-                      double porosity);
+// thickness of each, mass / (rho_s (1 - porosity)), and their sum (bed: empty without particles).
+// Collective.
+void write_bed_sample(const Simulation& sim, const std::string& run_dir, const std::string& tag,
+                      const std::vector<uint8_t>& bed, double porosity);
 
 }  // namespace turbid
